@@ -36,3 +36,11 @@ if(SIXDOF_BUILD_BENCHMARKS)
     target_link_libraries(sixdof_bench PRIVATE sixdof::sixdof sixdof_test_support benchmark::benchmark_main)
   endif()
 endif()
+
+# Regression proof of refactorings: every shipped problem against recorded fingerprints.
+add_executable(regression_fingerprint regression/fingerprint.cc)
+add_test(NAME regression.shipped_problems
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/check.sh $<TARGET_FILE:sixdof_cli>
+          $<TARGET_FILE:regression_fingerprint>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(regression.shipped_problems PROPERTIES LABELS regression TIMEOUT 600)
