@@ -15,7 +15,7 @@ target_compile_definitions(sixdof_test_support PUBLIC
 target_link_libraries(sixdof_test_support PUBLIC sixdof::sixdof GTest::gtest GTest::gtest_main)
 
 # One executable per label keeps link time low; ctest sees every test case with its label.
-foreach(label unit validation cli)
+foreach(label unit validation cli robustness)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*_test.cc)
   if(sources)
     add_executable(sixdof_${label}_tests ${sources})

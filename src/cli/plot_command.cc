@@ -1,16 +1,13 @@
 #include "cli/plot_command.h"
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "cli/exit_codes.h"
-#include "cli/shell.h"
+#include "cli/gnuplot_runner.h"
 #include "cli/plot_fit.h"
 #include "cli/plot_scripts.h"
 #include "sixdof/core/error.h"
@@ -61,15 +58,41 @@ TrajectoryColumns ReadTrajectoryColumns(const fs::path& path) {
   return columns;
 }
 
-/// The problem name from summary.json ("problem": "..."), else the folder's name.
+/// The JSON string starting after the opening quote at text[at]: escapes decoded (\uXXXX of a
+/// control character as '?'); std::nullopt when it does not end on the line.
+std::optional<std::string> JsonString(const std::string& text, std::size_t at) {
+  std::string value;
+  for (std::size_t i = at; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') return value;
+    if (c != '\\') {
+      value += c;
+      continue;
+    }
+    if (++i >= text.size()) return std::nullopt;
+    switch (text[i]) {
+      case 'n': value += '\n'; break;
+      case 't': value += '\t'; break;
+      case 'r': value += '\r'; break;
+      case 'b': value += '\b'; break;
+      case 'f': value += '\f'; break;
+      case 'u': value += '?'; i += 4; break;
+      default: value += text[i];  // \" \\ \/
+    }
+  }
+  return std::nullopt;
+}
+
+/// The problem name from summary.json ("problem": "..."), else the folder's name. It is a
+/// gnuplot argument, never script text.
 std::string RunName(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
   const std::string key = "\"problem\": \"";
   for (std::string line; in && std::getline(in, line);) {
     const std::size_t at = line.find(key);
     if (at == std::string::npos) continue;
-    const std::size_t end = line.find('"', at + key.size());
-    if (end != std::string::npos && end > at + key.size()) return line.substr(at + key.size(), end - at - key.size());
+    const auto name = JsonString(line, at + key.size());
+    if (name && !name->empty()) return *name;
   }
   fs::path normal = fs::absolute(dir).lexically_normal();
   if (normal.filename().empty()) normal = normal.parent_path();
@@ -111,34 +134,10 @@ int RunPlotCommand(const PlotOptions& options) {
     input.events = FindResonanceEvents(input.rows, input.band);
   }
 
-  std::string version;
-  if (RunShell(ShellQuote(options.gnuplot) + " --version", &version) != 0) {
-    std::cerr << "sixdof plot: gnuplot is needed to draw the plots and '" << options.gnuplot
-              << "' could not be run.\nInstall it (Debian/Ubuntu): apt-get install gnuplot-nox\n";
-    return kExitInputError;
-  }
-
   const fs::path out = options.out_dir.empty() ? fs::absolute(dir / "plots") : fs::absolute(options.out_dir);
-  fs::create_directories(out);
-  std::vector<std::string> written;
-  for (const PlotScript& script : MakePlotScripts(input, out)) {
-    const fs::path file = out / (script.name + ".gp");
-    {
-      std::ofstream gp(file, std::ios::binary | std::ios::trunc);
-      gp << script.text;
-      if (!gp) throw std::runtime_error("cannot write " + file.string());
-    }
-    std::string log;
-    if (RunShell(ShellQuote(options.gnuplot) + " " + ShellQuote(file.string()), &log) != 0) {
-      std::cerr << "sixdof plot: gnuplot failed on " << file.string() << ":\n" << log;
-      return kExitFailure;
-    }
-    written.push_back(script.name);
-  }
+  const int code = RunGnuplotScripts(options.gnuplot, out, MakePlotScripts(input, out), options.quiet);
+  if (code != kExitOk) return code;
   if (!options.quiet) {
-    std::cout << "sixdof plot: wrote";
-    for (const std::string& name : written) std::cout << " " << name << ".{png,svg}";
-    std::cout << " to " << out.string() << "\n";
     if (!input.resonance)
       std::cout << "sixdof plot: no resonance.csv in " << dir.string()
                 << ": no resonance marks or diagram (run with --resonance, or set [analysis] "

@@ -1,17 +1,15 @@
 #include "cli/plot_fit.h"
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
-#include "cli/exit_codes.h"
-#include "cli/shell.h"
+#include "cli/gnuplot_runner.h"
 #include "sixdof/core/error.h"
+#include "sixdof/simulation/output_row.h"
 
 namespace sixdof::cli {
 namespace {
@@ -22,13 +20,17 @@ constexpr const char* kMeasured = "#b2182b";
 constexpr const char* kFitted = "#08519c";
 constexpr const char* kGrey = "#737373";
 
-std::string Quote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+/// A flight name as sixdof fit writes it (it names a folder and a figure).
+bool IsFlightName(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+         });
+}
+
+bool IsOutputColumn(const std::string& name) {
+  const auto& names = OutputColumnNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 
@@ -62,6 +64,12 @@ std::vector<std::pair<std::string, std::vector<std::string>>> ReadLayout(const f
     const auto b = line.find(',', a + 1);
     if (a == std::string::npos || b == std::string::npos) continue;
     const std::string flight = line.substr(0, a), column = line.substr(a + 1, b - a - 1);
+    if (!IsFlightName(flight) || !IsOutputColumn(column)) {
+      throw InputError(InputIssue{residuals.string(), "", static_cast<int>(layout.size()) + 2,
+                                  line.substr(0, b),
+                                  "a flight name of letters, digits, '_', '-', '.' and a "
+                                  "trajectory.csv column (residuals.csv of sixdof fit)"});
+    }
     if (layout.empty() || layout.back().first != flight) layout.push_back({flight, {}});
     auto& columns = layout.back().second;
     if (columns.empty() || columns.back() != column) columns.push_back(column);
@@ -69,7 +77,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> ReadLayout(const f
   return layout;
 }
 
-std::string Terminal(const std::string& format, const fs::path& file, int height) {
+/// Output to the stem ARG3.
+std::string Terminal(const std::string& format, int height) {
   std::ostringstream s;
   if (format == "png") {
     s << "set terminal pngcairo size 1000," << height << " enhanced font \"DejaVu Sans,11\" linewidth 1.2\n";
@@ -77,12 +86,14 @@ std::string Terminal(const std::string& format, const fs::path& file, int height
     s << "set terminal svg size 1000," << height
       << " enhanced font \"DejaVu Sans,11\" linewidth 1.2 background \"white\"\n";
   }
-  return s.str() + "set output " + Quote(file.string()) + "\n";
+  return s.str() + "set output ARG3.\"." + format + "\"\n";
 }
 
-/// Rows of residuals.csv of one flight and column: a gnuplot filter on columns 1 and 2.
-std::string Select(const std::string& flight, const std::string& column, const std::string& value) {
-  return "(strcol(1) eq " + Quote(flight) + " && strcol(2) eq " + Quote(column) + " ? " + value + " : NaN)";
+/// Rows of residuals.csv of the flight (ARG4) and the panel's column (word `panel` of ARG5): a
+/// gnuplot filter on columns 1 and 2.
+std::string Select(int panel, const std::string& value) {
+  return "(strcol(1) eq ARG4 && strcol(2) eq word(ARG5, " + std::to_string(panel) + ") ? " + value +
+         " : NaN)";
 }
 
 PlotScript FlightScript(const fs::path& dir, const fs::path& out_dir, const std::string& flight,
@@ -91,22 +102,22 @@ PlotScript FlightScript(const fs::path& dir, const fs::path& out_dir, const std:
   const std::vector<std::string> names = SplitHeader(trajectory);
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i) + 1;
-  const std::string data = Quote(fs::absolute(dir / "residuals.csv").string());
+  const std::string data = "ARG1";
   const std::string name = "fit_" + flight + (residuals ? "_residuals" : "_observables");
   const int panels = static_cast<int>(columns.size());
   const int height = 140 + 200 * panels;
   std::ostringstream body;
   body << "set datafile separator \",\"\nset grid linecolor rgb \"#d9d9d9\"\n"
-       << "set multiplot layout " << panels << ",1 title "
-       << Quote(flight + (residuals ? ": normalized residuals (model - measured) / sigma"
-                                    : ": measured (points, +-sigma) and fitted (line)"))
-       << " noenhanced\n";
+       << "set multiplot layout " << panels << ",1 title ARG4.\""
+       << (residuals ? ": normalized residuals (model - measured) / sigma"
+                     : ": measured (points, +-sigma) and fitted (line)")
+       << "\" noenhanced\n";
   for (int p = 0; p < panels; ++p) {
     const std::string& c = columns[static_cast<std::size_t>(p)];
-    body << "set ylabel " << Quote(c) << " noenhanced\n";
+    body << "set ylabel word(ARG5, " << p + 1 << ") noenhanced\n";
     body << (p + 1 == panels ? "set xlabel \"time_s\" noenhanced\n" : "unset xlabel\n");
     if (residuals) {
-      body << "plot " << data << " skip 1 using 3:" << Select(flight, c, "$8")
+      body << "plot " << data << " skip 1 using 3:" << Select(p + 1, "$8")
            << " with points pointtype 7 pointsize 0.5 linecolor rgb \"" << kMeasured << "\" notitle, "
            << "0 with lines linecolor rgb \"" << kGrey << "\" notitle, "
            << "1 with lines dashtype 2 linecolor rgb \"" << kGrey << "\" notitle, "
@@ -116,21 +127,27 @@ PlotScript FlightScript(const fs::path& dir, const fs::path& out_dir, const std:
     } else {
       body << "plot ";
       if (index.count(c) && index.count("time_s")) {
-        body << Quote(trajectory.string()) << " skip 1 using " << index["time_s"] << ":" << index[c]
+        body << "ARG2 skip 1 using " << index["time_s"] << ":" << index[c]
              << " with lines linecolor rgb \"" << kFitted << "\" title \"fitted\", ";
       }
-      body << data << " skip 1 using 3:" << Select(flight, c, "$4") << ":7 with yerrorbars pointtype 7 "
+      body << data << " skip 1 using 3:" << Select(p + 1, "$4") << ":7 with yerrorbars pointtype 7 "
            << "pointsize 0.4 linecolor rgb \"" << kMeasured << "\" title \"measured\"\n";
     }
   }
   body << "unset multiplot\n";
   std::ostringstream s;
-  s << "# sixdof plot: " << name << " (generated; run `gnuplot " << name << ".gp` again after editing)\n";
+  s << "# sixdof plot: " << name << " (generated). Names and paths are arguments, never part\n"
+    << "# of the script: gnuplot -c " << name
+    << ".gp RESIDUALS_CSV TRAJECTORY_CSV OUTPUT_STEM FLIGHT \"COLUMN ...\"\n";
   for (const char* format : {"png", "svg"}) {
-    s << "reset\n" << Terminal(format, out_dir / (name + "." + format), height) << body.str();
+    s << "reset\n" << Terminal(format, height) << body.str();
   }
   s << "unset output\n";
-  return {name, s.str()};
+  std::string column_list;
+  for (const std::string& c : columns) column_list += (column_list.empty() ? "" : " ") + c;
+  return {name, s.str(),
+          {fs::absolute(dir / "residuals.csv").string(), trajectory.string(),
+           fs::absolute(out_dir / name).string(), flight, column_list}};
 }
 
 }  // namespace
@@ -150,33 +167,7 @@ std::vector<PlotScript> MakeFitPlotScripts(const fs::path& dir, const fs::path& 
 
 int RunFitPlots(const fs::path& dir, const std::string& out_dir, const std::string& gnuplot, bool quiet) {
   const fs::path out = out_dir.empty() ? fs::absolute(dir / "plots") : fs::absolute(out_dir);
-  const std::vector<PlotScript> scripts = MakeFitPlotScripts(dir, out);
-  std::string version;
-  if (RunShell(ShellQuote(gnuplot) + " --version", &version) != 0) {
-    std::cerr << "sixdof plot: gnuplot is needed to draw the plots and '" << gnuplot
-              << "' could not be run.\nInstall it (Debian/Ubuntu): apt-get install gnuplot-nox\n";
-    return kExitInputError;
-  }
-  fs::create_directories(out);
-  for (const PlotScript& script : scripts) {
-    const fs::path file = out / (script.name + ".gp");
-    {
-      std::ofstream gp(file, std::ios::binary | std::ios::trunc);
-      gp << script.text;
-      if (!gp) throw std::runtime_error("cannot write " + file.string());
-    }
-    std::string log;
-    if (RunShell(ShellQuote(gnuplot) + " " + ShellQuote(file.string()), &log) != 0) {
-      std::cerr << "sixdof plot: gnuplot failed on " << file.string() << ":\n" << log;
-      return kExitFailure;
-    }
-  }
-  if (!quiet) {
-    std::cout << "sixdof plot: wrote";
-    for (const PlotScript& script : scripts) std::cout << " " << script.name << ".{png,svg}";
-    std::cout << " to " << out.string() << "\n";
-  }
-  return kExitOk;
+  return RunGnuplotScripts(gnuplot, out, MakeFitPlotScripts(dir, out), quiet);
 }
 
 }  // namespace sixdof::cli

@@ -15,24 +15,17 @@ constexpr const char* kOrange = "#e08214";
 constexpr const char* kGrey = "#4d4d4d";
 constexpr const char* kBand = "#fde0b6";
 
-/// A gnuplot double-quoted string.
-std::string Quote(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+/// The arguments of every script (gnuplot's ARG1 ... ARG4), in the order of Arguments().
+constexpr const char* kArguments = "TRAJECTORY_CSV RESONANCE_CSV OUTPUT_STEM TITLE";
 
 std::string Num(double value) { return std::isfinite(value) ? FormatNumber(value) : "NaN"; }
 
 /// 1-based column of a resonance.csv column.
 int Col(ResonanceColumn c) { return static_cast<int>(c) + 1; }
 
-/// Terminal prelude for one format; every figure is written as PNG and SVG.
-std::string Terminal(const std::string& format, const std::filesystem::path& file, int width,
-                     int height) {
+/// Terminal prelude for one format; every figure is written as PNG and SVG, to the output
+/// stem given as ARG3.
+std::string Terminal(const std::string& format, int width, int height) {
   std::ostringstream s;
   if (format == "png")
     s << "set terminal pngcairo size " << width << "," << height
@@ -40,25 +33,33 @@ std::string Terminal(const std::string& format, const std::filesystem::path& fil
   else
     s << "set terminal svg size " << width << "," << height
       << " enhanced font \"DejaVu Sans,12\" linewidth 1.2 background \"white\"\n";
-  s << "set output " << Quote(file.string()) << "\n";
+  s << "set output ARG3.\"." << format << "\"\n";
   return s.str();
 }
 
 std::string Wrap(const std::string& name, const std::string& prelude, const std::string& body,
-                 const std::filesystem::path& out_dir, int width, int height) {
+                 int width, int height) {
   std::ostringstream s;
-  s << "# sixdof plot: " << name << " (generated; run `gnuplot " << name
-    << ".gp` again after editing)\n"
+  s << "# sixdof plot: " << name << " (generated). Names and paths are arguments, never part\n"
+    << "# of the script: gnuplot -c " << name << ".gp " << kArguments << "\n"
     << prelude;
   for (const char* format : {"png", "svg"}) {
     s << "reset\n"
-      << Terminal(format, out_dir / (name + "." + format), width, height)
+      << Terminal(format, width, height)
       << "set datafile separator \",\"\n"
       << "set style textbox opaque noborder\n"
       << body;
   }
   s << "unset output\n";
   return s.str();
+}
+
+/// A script with its arguments: the data files, the output stem and the title.
+PlotScript Script(const PlotInput& in, const std::filesystem::path& out, const std::string& name,
+                  std::string text) {
+  return {name, std::move(text),
+          {in.trajectory.string(), in.resonance ? in.resonance->string() : std::string(),
+           std::filesystem::absolute(out / name).string(), in.title}};
 }
 
 /// Shaded band visits and dashed lines at the sigma = 1 crossings (time on x).
@@ -126,18 +127,17 @@ std::string EventsBlock(const PlotInput& in) {
 
 PlotScript TotalAoaScript(const PlotInput& in, const std::filesystem::path& out) {
   std::ostringstream b;
-  const std::string traj = Quote(in.trajectory.string());
-  b << "set title " << Quote(in.title + ": total angle of attack through roll resonance")
-    << " noenhanced\n"
+  const std::string traj = "ARG1";
+  b << "set title ARG4.\": total angle of attack through roll resonance\" noenhanced\n"
     << "set xlabel \"time (s)\"\nset ylabel \"total angle of attack (deg)\"\n"
     << "set grid\nset yrange [0:*]\nset offsets 0, 0, graph 0.4, 0\n"
     << "set key top right box opaque spacing 1.3\n";
   if (!in.resonance) {
     b << "plot " << traj << " skip 1 using " << in.columns.time << ":" << in.columns.total_aoa
       << " with lines linewidth 2 linecolor rgb \"" << kBlue << "\" title \"simulated\"\n";
-    return {"total_aoa", Wrap("total_aoa", "", b.str(), out, 1280, 760)};
+    return Script(in, out, "total_aoa", Wrap("total_aoa", "", b.str(), 1280, 760));
   }
-  const std::string res = Quote(in.resonance->string());
+  const std::string res = "ARG2";
   b << EventMarks(in, true);
   b << "plot " << traj << " skip 1 using " << in.columns.time << ":" << in.columns.total_aoa
     << " with lines linewidth 2 linecolor rgb \"" << kBlue << "\" title \"simulated\", \\\n"
@@ -153,14 +153,13 @@ PlotScript TotalAoaScript(const PlotInput& in, const std::filesystem::path& out)
       << kOrange << "\" title \"steady resonance δ/(2ζ_e)\"";
   }
   b << "\n";
-  return {"total_aoa", Wrap("total_aoa", EventsBlock(in), b.str(), out, 1280, 760)};
+  return Script(in, out, "total_aoa", Wrap("total_aoa", EventsBlock(in), b.str(), 1280, 760));
 }
 
 PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out) {
   std::ostringstream b;
-  const std::string res = Quote(in.resonance->string());
-  b << "set multiplot layout 2,1 title " << Quote(in.title + ": roll resonance diagram")
-    << " noenhanced\n"
+  const std::string res = "ARG2";
+  b << "set multiplot layout 2,1 title ARG4.\": roll resonance diagram\" noenhanced\n"
     << "set grid\nset key below horizontal maxrows 2 spacing 1.2\nset lmargin 12\n"
     << EventMarks(in, true)
     << "set ylabel \"rate (rad/s)\"\nset yrange [0:*]\n"
@@ -185,7 +184,7 @@ PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out
     << "  1 with lines linewidth 1.5 dashtype 2 linecolor rgb \"" << kRed << "\" title \"σ = 1 (band "
     << Num(in.band.low) << " – " << Num(in.band.high) << " shaded)\"\n"
     << "unset multiplot\n";
-  return {"resonance", Wrap("resonance", "", b.str(), out, 1280, 1000)};
+  return Script(in, out, "resonance", Wrap("resonance", "", b.str(), 1280, 1000));
 }
 
 PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) {
@@ -195,18 +194,17 @@ PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) 
        "0.85 \"#e65100\", 1 \"#b71c1c\")\n"
     << "set cblabel \"time (s)\"\n";
   if (!in.resonance) {
-    b << "set title " << Quote(in.title + ": α-β rosette (integration-frame axes)") << " noenhanced\n"
+    b << "set title ARG4.\": α-β rosette (integration-frame axes)\" noenhanced\n"
       << "set xlabel \"sideslip β (deg)\"\nset ylabel \"angle of attack α (deg)\"\n"
-      << "plot " << Quote(in.trajectory.string()) << " skip 1 using " << in.columns.sideslip << ":"
+      << "plot ARG1 skip 1 using " << in.columns.sideslip << ":"
       << in.columns.aoa << ":" << in.columns.time
       << " with lines linecolor palette linewidth 1.2 notitle\n";
-    return {"rosette", Wrap("rosette", "", b.str(), out, 1000, 920)};
+    return Script(in, out, "rosette", Wrap("rosette", "", b.str(), 1000, 920));
   }
-  b << "set title " << Quote(in.title + ": α-β rosette, fixed-plane (non-rolling) axes")
-    << " noenhanced\n"
+  b << "set title ARG4.\": α-β rosette, fixed-plane (non-rolling) axes\" noenhanced\n"
     << "set xlabel \"sideslip β, nose left of the air velocity (deg)\"\n"
     << "set ylabel \"angle of attack α, nose above the air velocity (deg)\"\n"
-    << "plot " << Quote(in.resonance->string()) << " skip 1 using " << Col(kResSideslipFixedPlane)
+    << "plot ARG2 skip 1 using " << Col(kResSideslipFixedPlane)
     << ":" << Col(kResAoaFixedPlane) << ":1 with lines linecolor palette linewidth 1.2 notitle";
   if (!in.events.empty())
     b << ", \\\n  $events using 6:7 with points pointtype 7 pointsize 1.8 linecolor rgb \"black\" "
@@ -214,7 +212,7 @@ PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) 
          "  $events using 8:9 with points pointtype 6 pointsize 2.4 linewidth 2 linecolor rgb "
          "\"black\" title \"simulated peak after it\"";
   b << "\n";
-  return {"rosette", Wrap("rosette", EventsBlock(in), b.str(), out, 1000, 920)};
+  return Script(in, out, "rosette", Wrap("rosette", EventsBlock(in), b.str(), 1000, 920));
 }
 
 }  // namespace

@@ -33,12 +33,18 @@ struct PlotInput {
   ResonanceBand band;
 };
 
+/// One gnuplot script. Its text holds no name, path or other text from an input file: those
+/// are its arguments, run as `gnuplot -c <name>.gp args...` (gnuplot's ARG1, ARG2, ...: string
+/// variables, never parsed as commands). Every path argument is absolute, so that none can
+/// start with gnuplot's pipe prefixes "<" or "|".
 struct PlotScript {
   std::string name;  ///< file stem: <name>.gp, <name>.png, <name>.svg
   std::string text;
+  std::vector<std::string> args;
 };
 
-/// The scripts for the available data, writing into `out_dir`.
+/// The scripts for the available data, writing into `out_dir` (absolute). Arguments: ARG1 the
+/// trajectory.csv, ARG2 the resonance.csv ("" without), ARG3 the output stem, ARG4 the title.
 std::vector<PlotScript> MakePlotScripts(const PlotInput& input, const std::filesystem::path& out_dir);
 
 }  // namespace sixdof::cli
