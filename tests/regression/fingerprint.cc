@@ -14,7 +14,8 @@
 // count must agree and every recorded line must agree token by token, text exactly and numbers
 // to 1e-12 relative (the tolerance issue #10 allows where an evaluation order had to change).
 // It prints one line per file that is not byte-identical, with its largest relative difference,
-// and exits 1 on any disagreement, missing file or file not in the manifest.
+// and exits 1 on any disagreement or missing file. Files that are not in the manifest are listed
+// (a change may add outputs) but do not fail the comparison.
 
 #include <algorithm>
 #include <cmath>
@@ -210,14 +211,15 @@ int Compare(const fs::path& dir, const fs::path& manifest_file) {
       ++within;
     }
   }
+  int added = 0;
   for (const fs::path& rel : Files(dir)) {
     if (!manifest.contains(rel.generic_string())) {
       std::cout << "NEW      " << rel.generic_string() << " (not in the manifest)\n";
-      ++failures;
+      ++added;
     }
   }
   std::cout << manifest.size() << " recorded files: " << identical << " identical, " << within
-            << " within 1e-12 relative, " << failures << " failing\n";
+            << " within 1e-12 relative, " << failures << " failing; " << added << " new\n";
   return failures == 0 ? 0 : 1;
 }
 
