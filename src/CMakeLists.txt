@@ -7,7 +7,10 @@ file(GLOB_RECURSE SIXDOF_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/dynamics/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/simulation/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/input/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/problem/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/legacy/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/optimization/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/identification/*.cc)

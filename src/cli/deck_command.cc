@@ -7,8 +7,8 @@
 
 #include "cli/exit_codes.h"
 #include "sixdof/problem/build_scenario.h"
-#include "sixdof/problem/legacy_deck.h"
-#include "sixdof/problem/legacy_listing.h"
+#include "sixdof/legacy/legacy_deck.h"
+#include "sixdof/legacy/legacy_listing.h"
 #include "sixdof/problem/write_problem.h"
 #include "sixdof/problem/write_results.h"
 #include "sixdof/simulation/simulate.h"

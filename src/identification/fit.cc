@@ -79,27 +79,38 @@ ceres::Solver::Options SolverOptions(const FitOptions& o) {
   return options;
 }
 
-ParameterSeeds<double> SeedsOf(const FitSpec& spec, const std::vector<Block>& blocks, int flight) {
-  ParameterSeeds<double> seeds;
+/// The parameter space of flight f: the blocks that apply to it (shared ones and its own),
+/// in block order.
+ParameterSpace FlightSpace(const FitSpec& spec, const std::vector<Block>& blocks, int flight) {
+  std::vector<StudyParameter> parameters;
   for (const Block& b : blocks) {
     if (b.flight >= 0 && b.flight != flight) continue;
-    for (const std::string& path : spec.parameters[static_cast<std::size_t>(b.parameter)].paths) {
-      seeds.emplace(path, b.value());
-    }
+    const FitParameter& p = spec.parameters[static_cast<std::size_t>(b.parameter)];
+    parameters.push_back({p.path, p.paths});
   }
-  return seeds;
+  return ParameterSpace(std::move(parameters));
+}
+
+/// The values of flight f's parameters at the current estimates (FlightSpace order).
+std::vector<double> FlightValues(const std::vector<Block>& blocks, int flight) {
+  std::vector<double> values;
+  for (const Block& b : blocks) {
+    if (b.flight < 0 || b.flight == flight) values.push_back(b.value());
+  }
+  return values;
 }
 
 /// Model-minus-measured of every observation of a flight at the current estimates (angles
 /// wrapped); false when the simulation fails.
-bool RawResiduals(const FitSpec& spec, const std::vector<Block>& blocks, int f,
+bool RawResiduals(const Evaluator& evaluator, const std::vector<Block>& blocks, int f,
                   const FlightObservations& obs, std::vector<double>* fitted,
                   std::vector<double>* residuals, std::string* error) {
-  std::vector<OutputRow<double>> rows;
-  if (!SimulateAtTimes(spec.flights[static_cast<std::size_t>(f)].problem, SeedsOf(spec, blocks, f),
-                       obs.times_s, &rows, error)) {
+  const PointRun<double> run = evaluator.Run<double>(FlightValues(blocks, f));
+  if (!run.ok()) {
+    *error = ObservationFailure(run.status, run.message);
     return false;
   }
+  const std::vector<OutputRow<double>>& rows = run.rows;
   fitted->clear();
   residuals->clear();
   for (const Observation& o : obs.entries) {
@@ -114,7 +125,7 @@ bool RawResiduals(const FitSpec& spec, const std::vector<Block>& blocks, int f,
 
 /// Re-estimates the sigmas that are not given; returns the largest relative change, or a
 /// negative number when a simulation failed.
-double UpdateEstimatedSigmas(const FitSpec& spec, const std::vector<Block>& blocks,
+double UpdateEstimatedSigmas(const std::vector<Evaluator>& evaluators, const std::vector<Block>& blocks,
                              std::vector<FlightObservations>* flights, long m, int n) {
   double change = 0.0;
   const double dof_fraction = 1.0 - static_cast<double>(n) / static_cast<double>(m);
@@ -122,7 +133,7 @@ double UpdateEstimatedSigmas(const FitSpec& spec, const std::vector<Block>& bloc
     FlightObservations& obs = (*flights)[f];
     std::vector<double> fitted, residuals;
     std::string error;
-    if (!RawResiduals(spec, blocks, static_cast<int>(f), obs, &fitted, &residuals, &error)) return -1.0;
+    if (!RawResiduals(evaluators[f], blocks, static_cast<int>(f), obs, &fitted, &residuals, &error)) return -1.0;
     for (std::size_t g = 0; g < obs.groups.size(); ++g) {
       ObservationGroup& group = obs.groups[g];
       if (!group.any_estimated) continue;
@@ -145,14 +156,15 @@ double UpdateEstimatedSigmas(const FitSpec& spec, const std::vector<Block>& bloc
   return change;
 }
 
-void FillResiduals(const FitSpec& spec, const std::vector<Block>& blocks,
-                   const std::vector<FlightObservations>& flights, FitSummary* summary) {
+void FillResiduals(const FitSpec& spec, const std::vector<Evaluator>& evaluators,
+                   const std::vector<Block>& blocks, const std::vector<FlightObservations>& flights,
+                   FitSummary* summary) {
   double chi2 = 0.0;
   for (std::size_t f = 0; f < flights.size(); ++f) {
     const FlightObservations& obs = flights[f];
     std::vector<double> fitted, residuals;
     std::string error;
-    if (!RawResiduals(spec, blocks, static_cast<int>(f), obs, &fitted, &residuals, &error)) {
+    if (!RawResiduals(evaluators[f], blocks, static_cast<int>(f), obs, &fitted, &residuals, &error)) {
       summary->message += "; the simulation at the estimates failed for flight " +
                           spec.flights[f].name + ": " + error;
       continue;
@@ -282,15 +294,15 @@ FitSummary Fit(const FitSpec& spec) {
   for (Block& b : blocks) block_pointers.push_back(&b.x);
 
   std::vector<FlightObservations> observations;
+  std::vector<Evaluator> evaluators;
+  evaluators.reserve(spec.flights.size());  // the functors keep pointers to them
   for (std::size_t f = 0; f < spec.flights.size(); ++f) {
+    const int flight = static_cast<int>(f);
     observations.push_back(MakeFlightObservations(spec.flights[f]));
-    std::vector<OutputRow<double>> rows;
-    std::string error;
-    long steps = 0;
-    if (SimulateAtTimes(spec.flights[f].problem, SeedsOf(spec, blocks, static_cast<int>(f)),
-                        observations.back().times_s, &rows, &error, 0, &steps)) {
-      observations.back().max_steps = kStepBudgetFactor * steps + kStepBudgetMargin;
-    }
+    evaluators.push_back(MakeFlightEvaluator(spec.flights[f].problem, FlightSpace(spec, blocks, flight),
+                                             observations.back().times_s));
+    const PointRun<double> run = evaluators.back().Run<double>(FlightValues(blocks, flight));
+    if (run.ok()) evaluators.back().set_max_steps(kStepBudgetFactor * run.steps + kStepBudgetMargin);
   }
   bool any_unknown_sigma = false;
   for (const FlightObservations& obs : observations) {
@@ -303,16 +315,15 @@ FitSummary Fit(const FitSpec& spec) {
   ceres::Problem problem;
   for (Block& b : blocks) problem.AddParameterBlock(&b.x, 1);
   for (int f = 0; f < n_flights; ++f) {
-    std::vector<std::vector<std::string>> paths;
     std::vector<const ParameterMap*> maps;
     std::vector<double*> flight_blocks;
     for (Block& b : blocks) {
       if (b.flight >= 0 && b.flight != f) continue;
-      paths.push_back(spec.parameters[static_cast<std::size_t>(b.parameter)].paths);
       maps.push_back(&b.map);
       flight_blocks.push_back(&b.x);
     }
-    auto* functor = new FlightResidual(&spec.flights[static_cast<std::size_t>(f)], paths, maps,
+    auto* functor = new FlightResidual(&spec.flights[static_cast<std::size_t>(f)],
+                                       &evaluators[static_cast<std::size_t>(f)], maps,
                                        &observations[static_cast<std::size_t>(f)], options.loss,
                                        options.loss_scale, &log);
     auto* cost = new ceres::DynamicAutoDiffCostFunction<FlightResidual, kJetSize>(functor);
@@ -335,7 +346,7 @@ FitSummary Fit(const FitSpec& spec) {
     if (solve == 1) summary.initial_cost = ceres_summary.initial_cost;
     summary.solves = solve;
     if (!any_unknown_sigma || ceres_summary.termination_type == ceres::FAILURE) break;
-    const double change = UpdateEstimatedSigmas(spec, blocks, &observations, summary.observations,
+    const double change = UpdateEstimatedSigmas(evaluators, blocks, &observations, summary.observations,
                                                 summary.parameter_count);
     if (change < 0.0) {
       sigma_status = "; the simulation failed while re-estimating sigma";
@@ -369,7 +380,7 @@ FitSummary Fit(const FitSpec& spec) {
       values.push_back(b.value());
     }
     internal::ComputeUncertainty(&problem, block_pointers, scales, values, options.num_threads, &summary);
-    FillResiduals(spec, blocks, observations, &summary);
+    FillResiduals(spec, evaluators, blocks, observations, &summary);
   } else {
     summary.covariance_message = "no covariance: the solver failed";
   }
@@ -379,9 +390,7 @@ FitSummary Fit(const FitSpec& spec) {
   }
 
   for (int f = 0; f < n_flights; ++f) {
-    ProblemSpec fitted = spec.flights[static_cast<std::size_t>(f)].problem;
-    for (const auto& [path, value] : SeedsOf(spec, blocks, f)) SetScalar(fitted, path, value);
-    summary.fitted_problems.push_back(std::move(fitted));
+    summary.fitted_problems.push_back(evaluators[static_cast<std::size_t>(f)].SpecAt(FlightValues(blocks, f)));
   }
   summary.simulations = log.simulations();
   summary.failed_evaluations = log.failures();

@@ -18,67 +18,27 @@ bool AllFinite(double x) { return std::isfinite(x); }
 bool AllFinite(const Jet& x) { return std::isfinite(x.a) && x.v.allFinite(); }
 
 template <typename T>
-std::string DescribeParameters(const std::vector<std::vector<std::string>>& paths,
-                               const std::vector<const ParameterMap*>& maps,
+std::string DescribeParameters(const ParameterSpace& space, const std::vector<const ParameterMap*>& maps,
                                T const* const* parameters) {
-  std::string text;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const double value = maps[i]->offset + maps[i]->scale * Value(parameters[i][0]);
-    text += (i ? ", " : "") + paths[i].front() + " = " + FormatNumber(value);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    values.push_back(maps[i]->offset + maps[i]->scale * Value(parameters[i][0]));
   }
-  return text;
+  return space.Describe(values);
 }
 
 }  // namespace
 
-template <typename T>
-bool SimulateAtTimes(const ProblemSpec& spec, const ParameterSeeds<T>& seeds,
-                     std::span<const double> times_s, std::vector<OutputRow<T>>* rows,
-                     std::string* error, long max_steps, long* steps) {
-  rows->clear();
-  Scenario<T> s;
-  try {
-    s = BuildScenario<T>(spec, seeds);
-  } catch (const InputError& e) {
-    *error = e.what();
-    return false;
-  }
-  const double t0 = Value(s.initial_time_s);
-  s.output.every_s = 0.0;  // only the requested times (plus the first and last sample)
-  s.output.every_steps = 0;
-  s.output.times_s.assign(times_s.begin(), times_s.end());
-  // Nothing after the last time is needed: stop there (the step sequence before it is that
-  // of the complete run up to the last, shortened step).
-  if (!times_s.empty() && times_s.back() > t0) {
-    s.termination.time_s = std::min(s.termination.time_s, times_s.back());
-  }
-  if (max_steps > 0) s.integrator.max_steps = std::min(s.integrator.max_steps, max_steps);
-  const SimulationResult<T> result = Simulate(s);
-  if (steps != nullptr) *steps = result.stats.steps;
-  std::size_t j = 0;
-  for (const double t : times_s) {
-    const TrajectorySample<T>* sample = nullptr;
-    if (t <= t0) {
-      if (t == t0) sample = &result.samples.front();
-    } else {
-      while (j < result.samples.size() && Value(result.samples[j].time_s) < t) ++j;
-      if (j < result.samples.size() && Value(result.samples[j].time_s) == t) sample = &result.samples[j];
-    }
-    if (sample == nullptr) {
-      std::ostringstream msg;
-      msg << "the simulation ended (" << ToString(result.status) << ", " << ToString(result.reason)
-          << (result.message.empty() ? "" : ": " + result.message) << ") at t = "
-          << Value(result.final_sample().time_s) << " s, before the measurement at t = " << t << " s";
-      *error = msg.str();
-      return false;
-    }
-    rows->push_back(CalcOutputRow(s.model, *sample));
-  }
-  if (!result.ok()) {
-    *error = std::string("the simulation stopped: ") + ToString(result.status) + ": " + result.message;
-    return false;
-  }
-  return true;
+Evaluator MakeFlightEvaluator(const ProblemSpec& problem, ParameterSpace parameters,
+                              std::vector<double> times_s) {
+  EvaluationRequest request;
+  request.sample_times_s = std::move(times_s);
+  request.validate = false;
+  return Evaluator(problem, std::move(parameters), std::move(request));
+}
+
+std::string ObservationFailure(PointStatus status, const std::string& message) {
+  return status == PointStatus::kSimulationFailed ? "the simulation stopped: " + message : message;
 }
 
 FlightObservations MakeFlightObservations(const FitFlight& flight) {
@@ -169,19 +129,18 @@ long EvaluationLog::failures() const {
 template <typename T>
 bool FlightResidual::operator()(T const* const* parameters, T* residuals) const {
   try {
-    ParameterSeeds<T> seeds;
-    for (std::size_t i = 0; i < paths_.size(); ++i) {
-      const T value = T(maps_[i]->offset) + T(maps_[i]->scale) * parameters[i][0];
-      for (const std::string& path : paths_[i]) seeds.emplace(path, value);
+    std::vector<T> values;
+    for (std::size_t i = 0; i < maps_.size(); ++i) {
+      values.push_back(T(maps_[i]->offset) + T(maps_[i]->scale) * parameters[i][0]);
     }
-    std::vector<OutputRow<T>> rows;
-    std::string error;
     log_->CountSimulation();
-    if (!SimulateAtTimes(flight_->problem, seeds, observations_->times_s, &rows, &error,
-                         observations_->max_steps)) {
-      log_->Failure(flight_->name, error + " (at " + DescribeParameters(paths_, maps_, parameters) + ")");
+    const PointRun<T> run = evaluator_->Run<T>(values);
+    if (!run.ok()) {
+      log_->Failure(flight_->name, ObservationFailure(run.status, run.message) + " (at " +
+                                       DescribeParameters(evaluator_->space(), maps_, parameters) + ")");
       return false;
     }
+    const std::vector<OutputRow<T>>& rows = run.rows;
     const std::vector<Observation>& entries = observations_->entries;
     for (std::size_t k = 0; k < entries.size(); ++k) {
       const Observation& o = entries[k];
@@ -191,7 +150,7 @@ bool FlightResidual::operator()(T const* const* parameters, T* residuals) const 
       if (!AllFinite(residuals[k])) {
         log_->Failure(flight_->name, "non-finite residual or derivative of " + g.column + " at t = " +
                                          FormatNumber(observations_->times_s[static_cast<std::size_t>(o.time_index)]) +
-                                         " s (at " + DescribeParameters(paths_, maps_, parameters) + ")");
+                                         " s (at " + DescribeParameters(evaluator_->space(), maps_, parameters) + ")");
         return false;
       }
     }
@@ -210,12 +169,6 @@ bool FlightResidual::operator()(T const* const* parameters, T* residuals) const 
   return false;
 }
 
-template bool SimulateAtTimes<double>(const ProblemSpec&, const ParameterSeeds<double>&,
-                                      std::span<const double>, std::vector<OutputRow<double>>*,
-                                      std::string*, long, long*);
-template bool SimulateAtTimes<Jet>(const ProblemSpec&, const ParameterSeeds<Jet>&,
-                                   std::span<const double>, std::vector<OutputRow<Jet>>*,
-                                   std::string*, long, long*);
 template double NormalizedResidual<double>(const double&, const Observation&, bool, RobustLoss, double);
 template Jet NormalizedResidual<Jet>(const Jet&, const Observation&, bool, RobustLoss, double);
 template bool FlightResidual::operator()<double>(double const* const*, double*) const;

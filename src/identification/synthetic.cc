@@ -102,11 +102,12 @@ MeasurementSet SampleMeasurements(const ProblemSpec& spec, const SyntheticOption
     if (times.empty() || t - times.back() > kSameTime) times.push_back(t);
   }
 
-  std::vector<OutputRow<double>> rows;
-  std::string error;
-  if (!SimulateAtTimes<double>(spec, {}, times, &rows, &error)) {
-    throw std::runtime_error("the simulation of " + spec.source_file + " failed: " + error);
+  const PointRun<double> run = MakeFlightEvaluator(spec, {}, times).Run<double>({});
+  if (!run.ok()) {
+    throw std::runtime_error("the simulation of " + spec.source_file +
+                             " failed: " + ObservationFailure(run.status, run.message));
   }
+  const std::vector<OutputRow<double>>& rows = run.rows;
 
   MeasurementSet m;
   m.time_s = times;

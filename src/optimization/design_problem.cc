@@ -7,71 +7,73 @@
 #include "sixdof/analysis/linear_aero.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
-#include "sixdof/core/scalar.h"
 #include "sixdof/dynamics/flight_condition.h"
-#include "sixdof/problem/build_scenario.h"
 #include "sixdof/problem/problem_schema.h"
-#include "sixdof/problem/table_paths.h"
 #include "sixdof/problem/validate_problem.h"
-#include "sixdof/simulation/simulate.h"
 
 namespace sixdof {
 namespace {
 
 constexpr std::size_t kCacheSize = 16;
 
-void SetVariable(ProblemSpec& spec, const std::string& path, double value) {
-  if (IsTableScalarPath(path)) {
-    SetTableScalar(spec, path, value);
-  } else {
-    SetScalar(spec, path, value);
+ParameterSpace SpaceOf(const OptimizationSpec& spec) {
+  std::vector<StudyParameter> parameters;
+  for (const DesignVariableSpec& v : spec.variables) {
+    parameters.push_back({v.path, {v.path}, v.lower, v.upper, v.scale});
   }
+  return ParameterSpace(std::move(parameters));
 }
 
-std::string DescribePoint(const OptimizationSpec& spec, const std::vector<double>& x) {
-  std::string text;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    text += (i > 0 ? ", " : "") + spec.variables[i].path + " = " + FormatNumber(x[i]);
+EvaluationRequest RequestOf(const OptimizationSpec& spec) {
+  EvaluationRequest request;
+  for (const ObjectiveTermSpec& t : spec.objective) request.metrics.push_back(t.metric);
+  for (const ConstraintSpec& c : spec.constraints) request.metrics.push_back(c.metric);
+  return request;
+}
+
+/// The optimizer's wording of a failed point.
+std::string FailureMessage(PointStatus status, const std::string& message) {
+  switch (status) {
+    case PointStatus::kInvalidPoint: return "invalid design: " + message;
+    case PointStatus::kSimulationFailed: return "simulation " + message;
+    case PointStatus::kError: return "evaluation failed: " + message;
+    default: return message;
   }
-  return text;
 }
 
 }  // namespace
 
-DesignProblem::DesignProblem(OptimizationSpec spec) : spec_(std::move(spec)) {
-  for (const ObjectiveTermSpec& t : spec_.objective) metrics_.push_back(t.metric);
-  for (const ConstraintSpec& c : spec_.constraints) metrics_.push_back(c.metric);
-
+DesignProblem::DesignProblem(OptimizationSpec spec)
+    : spec_(std::move(spec)), evaluator_(spec_.base, SpaceOf(spec_), RequestOf(spec_)) {
   std::vector<InputIssue> issues;
   const std::vector<double> x0 = InitialPoint();
-  ProblemSpec base;
   try {
-    base = SpecAt(x0);
-    ValidateProblem(base);
+    ValidateProblem(SpecAt(x0));
   } catch (const InputError& e) {
     for (InputIssue issue : e.issues()) {
-      issue.expected += " (at the initial design: " + DescribePoint(spec_, x0) + ")";
+      issue.expected += " (at the initial design: " + evaluator_.space().Describe(x0) + ")";
       issues.push_back(issue);
     }
     throw InputError(issues);
   }
-  // Every variable must reach the simulation (BuildScenario rejects unused seeds).
+  // Every variable must reach the simulation.
   for (std::size_t i = 0; i < spec_.variables.size(); ++i) {
     const DesignVariableSpec& v = spec_.variables[i];
-    try {
-      ParameterSeeds<Jet> seeds;
-      seeds[v.path] = Jet(x0[i], 0);
-      BuildScenario<Jet>(base, seeds);
-    } catch (const InputError&) {
+    if (!evaluator_.ParameterIsUsed(i, x0)) {
       issues.push_back({spec_.source_file, "variables[" + std::to_string(i + 1) + "].path", v.line,
                         QuoteTomlString(v.path),
                         "a problem scalar that the base problem uses (this one would have no "
                         "effect on the flight)"});
     }
   }
+  if (issues.empty()) CheckTrimAngle(x0, &issues);
+  if (!issues.empty()) throw InputError(issues);
+}
+
+void DesignProblem::CheckTrimAngle(const std::vector<double>& x0, std::vector<InputIssue>* issues) const {
   // Amplification needs a trim angle.
-  bool needs_trim = false;
   int trim_line = 0;
+  bool needs_trim = false;
   for (const ObjectiveTermSpec& t : spec_.objective) {
     if (NeedsTrim(t.metric) && !needs_trim) {
       needs_trim = true;
@@ -84,19 +86,17 @@ DesignProblem::DesignProblem(OptimizationSpec spec) : spec_(std::move(spec)) {
       trim_line = c.line;
     }
   }
-  if (needs_trim && issues.empty()) {
-    const Scenario<double> s = BuildScenario<double>(base);
-    const FlightCondition<double> fc = CalcFlightCondition(s.model, s.initial_time_s, s.initial_state);
-    const double trim = CalcLinearAeroCoefficients(s.model.aero, fc.aero.mach).trim_angle_rad;
-    if (!(trim > 0.0) || !std::isfinite(trim)) {
-      issues.push_back({spec_.source_file, "resonance_amplification", trim_line, "",
-                        "a base problem with a configurational asymmetry (aero.model = \"nol\", "
-                        "aero.asymmetry_a_deg or asymmetry_b_deg != 0 and a cmdeltaa "
-                        "coefficient): the amplification divides by the non-rolling trim angle, "
-                        "which is " + FormatNumber(trim) + " rad here"});
-    }
+  if (!needs_trim) return;
+  const Scenario<double> s = evaluator_.ScenarioAt(x0);
+  const FlightCondition<double> fc = CalcFlightCondition(s.model, s.initial_time_s, s.initial_state);
+  const double trim = CalcLinearAeroCoefficients(s.model.aero, fc.aero.mach).trim_angle_rad;
+  if (!(trim > 0.0) || !std::isfinite(trim)) {
+    issues->push_back({spec_.source_file, "resonance_amplification", trim_line, "",
+                       "a base problem with a configurational asymmetry (aero.model = \"nol\", "
+                       "aero.asymmetry_a_deg or asymmetry_b_deg != 0 and a cmdeltaa "
+                       "coefficient): the amplification divides by the non-rolling trim angle, "
+                       "which is " + FormatNumber(trim) + " rad here"});
   }
-  if (!issues.empty()) throw InputError(issues);
 }
 
 std::vector<double> DesignProblem::InitialPoint() const {
@@ -120,11 +120,7 @@ std::vector<double> DesignProblem::Scales() const {
   return x;
 }
 
-ProblemSpec DesignProblem::SpecAt(const std::vector<double>& x) const {
-  ProblemSpec spec = spec_.base;
-  for (std::size_t i = 0; i < x.size(); ++i) SetVariable(spec, spec_.variables[i].path, x[i]);
-  return spec;
-}
+ProblemSpec DesignProblem::SpecAt(const std::vector<double>& x) const { return evaluator_.SpecAt(x); }
 
 double DesignProblem::MaxViolation(const Evaluation& e) const {
   double worst = 0.0;
@@ -181,85 +177,34 @@ void DesignProblem::Assemble(Evaluation* e) const {
   e->ok = true;
 }
 
-Evaluation DesignProblem::ComputeDouble(const std::vector<double>& x) {
+Evaluation DesignProblem::FromPoint(const std::vector<double>& x, const PointResult& point) {
   Evaluation e;
-  try {
-    const ProblemSpec spec = SpecAt(x);
-    ValidateProblem(spec);
-    const Scenario<double> scenario = BuildScenario<double>(spec);
-    ++double_simulations_;
-    const SimulationResult<double> result = Simulate(scenario);
-    if (!result.ok()) {
-      e.message = std::string("simulation ") + ToString(result.status) + ": " + result.message;
-    } else {
-      e.metrics = EvaluateMetrics(metrics_, scenario.model, result);
-      Assemble(&e);
-    }
-  } catch (const InputError& error) {
-    e.message = std::string("invalid design: ") + error.what();
-  } catch (const std::exception& error) {
-    e.message = std::string("evaluation failed: ") + error.what();
-  }
-  if (!e.ok) RecordFailure(x, e.message);
-  return e;
-}
-
-Evaluation DesignProblem::ComputeAd(const std::vector<double>& x) {
-  Evaluation e;
-  const std::size_t n = x.size(), m = metrics_.size();
-  std::vector<std::vector<double>> gradient(m, std::vector<double>(n, 0.0));
-  try {
-    const ProblemSpec spec = SpecAt(x);
-    ValidateProblem(spec);
-    for (std::size_t first = 0; first < n; first += kJetSize) {
-      ParameterSeeds<Jet> seeds;
-      const std::size_t last = std::min(n, first + kJetSize);
-      for (std::size_t i = first; i < last; ++i) {
-        seeds[spec_.variables[i].path] = Jet(x[i], static_cast<int>(i - first));
-      }
-      const Scenario<Jet> scenario = BuildScenario<Jet>(spec, seeds);
-      ++jet_simulations_;
-      const SimulationResult<Jet> result = Simulate(scenario);
-      if (!result.ok()) {
-        e.message = std::string("simulation ") + ToString(result.status) + ": " + result.message;
-        break;
-      }
-      const std::vector<Jet> values = EvaluateMetrics(metrics_, scenario.model, result);
-      if (first == 0) {
-        for (const Jet& v : values) e.metrics.push_back(v.a);
-      }
-      for (std::size_t k = 0; k < m; ++k) {
-        for (std::size_t i = first; i < last; ++i) gradient[k][i] = values[k].v[static_cast<int>(i - first)];
-      }
-    }
-    if (e.message.empty()) Assemble(&e);
-  } catch (const InputError& error) {
-    e.message = std::string("invalid design: ") + error.what();
-  } catch (const std::exception& error) {
-    e.message = std::string("evaluation failed: ") + error.what();
-  }
-  for (const auto& row : gradient) {
-    for (double d : row) {
-      if (e.ok && !std::isfinite(d)) {
-        e.ok = false;
-        e.message = "a derivative is not finite";
-      }
-    }
-  }
-  if (!e.ok) {
+  if (!point.ok()) {
+    e.message = FailureMessage(point.status, point.message);
     RecordFailure(x, e.message);
     return e;
   }
-  const std::size_t terms = spec_.objective.size();
+  e.metrics = point.metrics;
+  Assemble(&e);
+  if (!point.has_gradient) return e;
+  const std::size_t n = x.size(), terms = spec_.objective.size();
   e.objective_gradient.assign(n, 0.0);
   for (std::size_t k = 0; k < terms; ++k) {
     for (std::size_t i = 0; i < n; ++i) {
-      e.objective_gradient[i] += (spec_.maximize ? -1.0 : 1.0) * spec_.objective[k].weight * gradient[k][i];
+      e.objective_gradient[i] += (spec_.maximize ? -1.0 : 1.0) * spec_.objective[k].weight * point.gradient[k][i];
     }
   }
-  e.constraint_gradients.assign(gradient.begin() + static_cast<long>(terms), gradient.end());
+  e.constraint_gradients.assign(point.gradient.begin() + static_cast<long>(terms), point.gradient.end());
   e.has_gradient = true;
   return e;
+}
+
+Evaluation DesignProblem::ComputeDouble(const std::vector<double>& x) {
+  return FromPoint(x, evaluator_.Evaluate(x, false));
+}
+
+Evaluation DesignProblem::ComputeAd(const std::vector<double>& x) {
+  return FromPoint(x, evaluator_.Evaluate(x, true));
 }
 
 void DesignProblem::AddFiniteDifferences(const std::vector<double>& x, double step, Evaluation* e,
@@ -360,7 +305,7 @@ std::vector<GradientCheckRow> DesignProblem::CheckGradient(const std::vector<dou
 
 void DesignProblem::RecordFailure(const std::vector<double>& x, const std::string& message) {
   ++failures_;
-  const std::string line = "evaluation failed at " + DescribePoint(spec_, x) + ": " + message;
+  const std::string line = "evaluation failed at " + evaluator_.space().Describe(x) + ": " + message;
   if (failure_messages_.size() < 20) failure_messages_.push_back(line);
   if (failure_log_) failure_log_(line);
 }

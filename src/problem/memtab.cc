@@ -13,7 +13,7 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
-#include "sixdof/problem/fortran_fields.h"
+#include "sixdof/input/fortran_fields.h"
 #include "problem/table_build.h"
 
 namespace sixdof {
@@ -75,7 +75,7 @@ class MemtabReader {
       const std::string text = field(k);
       long v = 0;
       std::string why;
-      switch (ParseFortranInt(text, &v, &why)) {
+      switch (ParseFortranInt(text, kMemtabInt, &v, &why)) {
         case FieldStatus::kOk: return v;
         case FieldStatus::kBlank:
           if (blank_is_zero) return 0L;
@@ -131,7 +131,7 @@ class MemtabReader {
     const std::string text = CardField(card, 1 + k * kRealWidth, kRealWidth);
     double v = 0.0;
     std::string why;
-    switch (ParseFortranReal(text, &v, &why)) {
+    switch (ParseFortranReal(text, kMemtabReal, &v, &why)) {
       case FieldStatus::kOk: return v;
       case FieldStatus::kBlank:
         FieldError(line_, k, kRealWidth, text, what,

@@ -13,7 +13,7 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
-#include "sixdof/problem/fortran_fields.h"
+#include "sixdof/input/fortran_fields.h"
 #include "problem/table_build.h"
 
 namespace sixdof {

@@ -77,7 +77,7 @@ TEST(DeckCliTest, AMalformedCardIsExitTwoWithNothingWritten) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("(Y(207))"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("columns 29-42"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("expected a number"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("expected 5E14.6 field: a number"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
   const CommandResult missing = RunSixdof("deck " + (dir / "none.dat").string());
   EXPECT_EQ(missing.exit_code, 2) << missing.output;

@@ -2,10 +2,11 @@
 // The observation model: the trajectory.csv columns of a simulated flight at the measurement
 // times, and the residual functor that Ceres differentiates.
 //
-// One simulation per flight gives all its residuals: BuildScenario<T> with the parameters as
-// seeds, Simulate<T> with OutputOptions::times_s = the measurement times (samples taken from
-// the dense output at exactly those times), CalcOutputRow<T> per time. With T = Jet every
-// residual carries the derivatives of the (up to 4) parameters seeded in that pass.
+// One simulation per flight gives all its residuals: the flight's study evaluator
+// (study/evaluator.h) with the parameters that apply to the flight as its parameter space and
+// the measurement times as its sample times (samples taken from the dense output at exactly
+// those times, one output row each). With T = Jet every residual carries the derivatives of the
+// (up to 4) parameters seeded in that pass.
 
 #include <atomic>
 #include <functional>
@@ -15,21 +16,19 @@
 #include <vector>
 
 #include "sixdof/identification/fit_spec.h"
-#include "sixdof/problem/build_scenario.h"
 #include "sixdof/simulation/output_row.h"
+#include "sixdof/study/evaluator.h"
 
 namespace sixdof {
 
-/// The output rows of a simulation of `spec` (with `seeds`) at `times_s` (ascending, each >=
-/// the initial time). Returns false and sets `error` when the build or the simulation fails or
-/// the flight ends before the last time; rows then holds the times reached. `max_steps` > 0
-/// lowers the problem's step guard (a trial point of the solver that would need far more steps
-/// than the start, e.g. a violently unstable one, fails quickly instead of taking minutes);
-/// `steps`, when given, receives the number of accepted steps.
-template <typename T>
-bool SimulateAtTimes(const ProblemSpec& spec, const ParameterSeeds<T>& seeds,
-                     std::span<const double> times_s, std::vector<OutputRow<T>>* rows,
-                     std::string* error, long max_steps = 0, long* steps = nullptr);
+/// The evaluator of one flight: `parameters` are written to its problem, every evaluation
+/// samples exactly `times_s` (ascending) and ends at the last one. No validation at trial
+/// points (the problem was validated when the fit file was read).
+Evaluator MakeFlightEvaluator(const ProblemSpec& problem, ParameterSpace parameters,
+                              std::vector<double> times_s);
+
+/// The fit's wording of a failed evaluation of a flight's evaluator.
+std::string ObservationFailure(PointStatus status, const std::string& message);
 
 /// One observation: a measured value of one column at one time.
 struct Observation {
@@ -55,7 +54,6 @@ struct FlightObservations {
   std::vector<double> times_s;  ///< distinct measurement times, ascending
   std::vector<Observation> entries;
   std::vector<ObservationGroup> groups;
-  long max_steps = 0;           ///< step budget of a residual evaluation (0: the problem's)
 };
 
 /// Lays out a flight's measurements. Sigma of each value: its `<column>_sigma` cell, else the
@@ -95,16 +93,16 @@ struct ParameterMap {
   double scale = 1.0;
 };
 
-/// The Ceres functor of one flight: parameters are blocks of size 1, in the order of
-/// `paths` (per fit parameter that applies to this flight, the problem paths it sets) and
-/// `maps` (its ParameterMap, read at every evaluation). Never throws: a failed build or
-/// simulation returns false to Ceres (which rejects the step) and is logged.
+/// The Ceres functor of one flight: parameters are blocks of size 1, in the order of the
+/// flight evaluator's parameter space and of `maps` (each parameter's ParameterMap, read at
+/// every evaluation). Never throws: a failed build or simulation returns false to Ceres (which
+/// rejects the step) and is logged.
 class FlightResidual {
  public:
-  FlightResidual(const FitFlight* flight, std::vector<std::vector<std::string>> paths,
+  FlightResidual(const FitFlight* flight, const Evaluator* evaluator,
                  std::vector<const ParameterMap*> maps, const FlightObservations* observations,
                  RobustLoss loss, double loss_scale, EvaluationLog* log)
-      : flight_(flight), paths_(std::move(paths)), maps_(std::move(maps)),
+      : flight_(flight), evaluator_(evaluator), maps_(std::move(maps)),
         observations_(observations), loss_(loss), loss_scale_(loss_scale), log_(log) {}
 
   template <typename T>
@@ -114,7 +112,7 @@ class FlightResidual {
 
  private:
   const FitFlight* flight_;
-  std::vector<std::vector<std::string>> paths_;
+  const Evaluator* evaluator_;
   std::vector<const ParameterMap*> maps_;
   const FlightObservations* observations_;
   RobustLoss loss_;

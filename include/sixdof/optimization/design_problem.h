@@ -1,7 +1,7 @@
 #pragma once
 // The solver-agnostic design problem: x (design variables in their problem units) ->
-// objective, constraint values and their gradients, each from one simulation of the base
-// problem with the variables written in.
+// objective, constraint values and their gradients, each from the study evaluator
+// (study/evaluator.h): one simulation of the base problem with the variables written in.
 //
 // Gradients: forward-mode AD through BuildScenario<Jet> + Simulate<Jet> + the metrics
 // (variables seeded in passes of kJetSize; with up to four variables one Jet simulation
@@ -19,7 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "sixdof/core/error.h"
 #include "sixdof/optimization/optimization_spec.h"
+#include "sixdof/study/evaluator.h"
 
 namespace sixdof {
 
@@ -82,8 +84,10 @@ class DesignProblem {
   /// round-off are both small; chosen without looking at AD); else at h_i = step scale_i.
   std::vector<GradientCheckRow> CheckGradient(const std::vector<double>& x, double step = 0.0);
 
-  long simulations() const { return double_simulations_ + jet_simulations_; }
-  long jet_simulations() const { return jet_simulations_; }
+  long simulations() const { return evaluator_.double_simulations() + evaluator_.jet_simulations(); }
+  long jet_simulations() const { return evaluator_.jet_simulations(); }
+  /// The study evaluator behind every evaluation (objective terms' metrics, then constraints').
+  const Evaluator& evaluator() const { return evaluator_; }
   long failures() const { return failures_; }
   /// Messages of the first failed evaluations (at most 20).
   const std::vector<std::string>& failure_messages() const { return failure_messages_; }
@@ -94,6 +98,9 @@ class DesignProblem {
   Evaluation Compute(const std::vector<double>& x, bool with_gradient);
   Evaluation ComputeDouble(const std::vector<double>& x);
   Evaluation ComputeAd(const std::vector<double>& x);
+  /// The evaluation of a study point: metrics assembled, gradients combined, failures recorded.
+  Evaluation FromPoint(const std::vector<double>& x, const PointResult& point);
+  void CheckTrimAngle(const std::vector<double>& x0, std::vector<InputIssue>* issues) const;
   /// Central differences, h_i = step * scale_i: (f(h) - f(-h)) / 2h, or with fourth_order
   /// the five-point stencil (error O(h^4)); one-sided where a side fails.
   void AddFiniteDifferences(const std::vector<double>& x, double step, Evaluation* e,
@@ -103,10 +110,8 @@ class DesignProblem {
   void RecordFailure(const std::vector<double>& x, const std::string& message);
 
   OptimizationSpec spec_;
-  std::vector<MetricSpec> metrics_;  ///< objective terms, then constraints
+  Evaluator evaluator_;
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
-  long double_simulations_ = 0;
-  long jet_simulations_ = 0;
   long failures_ = 0;
   std::vector<std::string> failure_messages_;
   std::function<void(const std::string&)> failure_log_;

@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include "sixdof/optimization/metrics.h"
+#include "sixdof/study/metrics.h"
 #include "sixdof/problem/problem_spec.h"
 
 namespace sixdof {

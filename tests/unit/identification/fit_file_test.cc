@@ -128,9 +128,9 @@ TEST(ObservationTimes, SamplesAtRequestedTimesComeFromTheDenseOutputAtExactlyTho
   for (std::size_t i = 1; i < merged.samples.size(); ++i) {
     EXPECT_GE(merged.samples[i].time_s, merged.samples[i - 1].time_s);
   }
-  std::vector<OutputRow<double>> rows;
-  std::string error;
-  ASSERT_TRUE(SimulateAtTimes<double>(shot, {}, s.output.times_s, &rows, &error)) << error;
+  const PointRun<double> run = MakeFlightEvaluator(shot, {}, s.output.times_s).Run<double>({});
+  ASSERT_TRUE(run.ok()) << run.message;
+  const std::vector<OutputRow<double>>& rows = run.rows;
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[1][kColTime], 0.00123);
   EXPECT_EQ(rows[3][kColTime], 0.0456789);
@@ -141,8 +141,9 @@ TEST(ObservationTimes, SamplesAtRequestedTimesComeFromTheDenseOutputAtExactlyTho
     }
   }
   // Beyond the end of the flight: a clear failure, not a crash.
-  EXPECT_FALSE(SimulateAtTimes<double>(shot, {}, std::vector<double>{0.01, 0.5}, &rows, &error));
-  EXPECT_NE(error.find("before the measurement at t = 0.5 s"), std::string::npos) << error;
+  const PointRun<double> beyond = MakeFlightEvaluator(shot, {}, {0.01, 0.5}).Run<double>({});
+  EXPECT_EQ(beyond.status, PointStatus::kMissingSample);
+  EXPECT_NE(beyond.message.find("before the measurement at t = 0.5 s"), std::string::npos) << beyond.message;
 }
 
 }  // namespace

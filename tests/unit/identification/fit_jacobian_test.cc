@@ -39,7 +39,10 @@ TEST(FitJacobian, AutomaticDerivativesMatchCentralDifferences) {
     map_pointers.push_back(&maps[i]);
   }
   EvaluationLog log(nullptr);
-  auto* functor = new FlightResidual(&flight, paths, map_pointers, &obs, RobustLoss::kNone, 3.0, &log);
+  std::vector<StudyParameter> parameters;
+  for (const auto& p : paths) parameters.push_back({p.front(), p});
+  const Evaluator evaluator = MakeFlightEvaluator(flight.problem, ParameterSpace(parameters), obs.times_s);
+  auto* functor = new FlightResidual(&flight, &evaluator, map_pointers, &obs, RobustLoss::kNone, 3.0, &log);
   ceres::DynamicAutoDiffCostFunction<FlightResidual, kJetSize> cost(functor);
   for (std::size_t i = 0; i < values.size(); ++i) cost.AddParameterBlock(1);
   const int m = functor->num_residuals();

@@ -17,7 +17,7 @@
 // The listing's frames differ from the problem file's only by the fixed permutation of the
 // inertial axes (its X_R polar); the report's initial set (eq 28) is initial.type = "report".
 
-#include "problem/deck_to_spec.h"
+#include "legacy/deck_to_spec.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,7 +31,7 @@
 #include "sixdof/problem/table_paths.h"
 #include "sixdof/problem/validate_problem.h"
 #include "sixdof/vehicle/nol_aero.h"
-#include "problem/deck_cards.h"
+#include "legacy/deck_cards.h"
 
 namespace sixdof::deck {
 namespace {

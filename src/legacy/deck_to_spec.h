@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sixdof/core/error.h"
-#include "sixdof/problem/legacy_deck.h"
+#include "sixdof/legacy/legacy_deck.h"
 
 namespace sixdof::deck {
 

@@ -1,4 +1,4 @@
-#include "sixdof/optimization/metrics.h"
+#include "sixdof/study/metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "sixdof/core/units.h"
 #include "sixdof/dynamics/flight_condition.h"
 #include "sixdof/simulation/output_row.h"
-#include "optimization/hermite_peaks.h"
+#include "study/hermite_peaks.h"
 
 namespace sixdof {
 namespace {

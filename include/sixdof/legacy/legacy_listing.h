@@ -25,7 +25,7 @@
 #include <string>
 
 #include "sixdof/dynamics/vehicle_model.h"
-#include "sixdof/problem/legacy_deck.h"
+#include "sixdof/legacy/legacy_deck.h"
 #include "sixdof/simulation/simulation_result.h"
 
 namespace sixdof {

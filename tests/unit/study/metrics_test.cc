@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <map>
 
-#include "optimization/hermite_peaks.h"
+#include "study/hermite_peaks.h"
 #include "sixdof/core/scalar.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
-#include "sixdof/optimization/metrics.h"
+#include "sixdof/study/metrics.h"
 #include "sixdof/problem/build_scenario.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/simulation/output_row.h"

@@ -1,4 +1,4 @@
-#include "problem/fortran_format.h"
+#include "legacy/fortran_format.h"
 
 #include <cmath>
 #include <cstdio>

@@ -23,11 +23,25 @@ bool CompactField(const std::string& field, std::string* out, int* trailing);
 
 enum class FieldStatus { kOk, kBlank, kError };
 
+/// The FORMAT item of a card field, for reading and for messages ("6E12.7 field: a number").
+struct FortranEdit {
+  std::string_view name;  ///< the item with its repeat count: "6E12.7", "14I5"
+  int width = 0;          ///< w of Ew.d / Iw
+  int decimals = 0;       ///< d of Ew.d
+};
+
+inline constexpr FortranEdit kMemtabReal{"6E12.7", 12, 7};  ///< MEMTAB table values
+inline constexpr FortranEdit kMemtabInt{"14I5", 5, 0};      ///< MEMTAB table headers
+inline constexpr FortranEdit kDeckReal{"5E14.6", 14, 6};    ///< the deck's Y cards
+inline constexpr FortranEdit kDeckInt{"10I7", 7, 0};        ///< the deck's KY cards
+
 /// An Ew.d input field. On kError `why` says what was expected.
-FieldStatus ParseFortranReal(const std::string& field, double* value, std::string* why);
+FieldStatus ParseFortranReal(const std::string& field, const FortranEdit& edit, double* value,
+                             std::string* why);
 
 /// An Iw input field.
-FieldStatus ParseFortranInt(const std::string& field, long* value, std::string* why);
+FieldStatus ParseFortranInt(const std::string& field, const FortranEdit& edit, long* value,
+                            std::string* why);
 
 /// A number in at most 12 columns, with a decimal point, readable by ParseFortranReal and by
 /// Fortran's E12.7: the shortest exact form if it fits, else the closest that fits.

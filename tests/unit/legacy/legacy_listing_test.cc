@@ -1,7 +1,7 @@
 // listing.txt (problem/legacy_listing.h): Fortran field editing, the input echo, pages of 45
 // lines in the five formats of Table 12, and TERM's [l_B][l_B]^T print every KY(10) steps.
 
-#include "sixdof/problem/legacy_listing.h"
+#include "sixdof/legacy/legacy_listing.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "problem/fortran_format.h"
+#include "legacy/fortran_format.h"
 #include "sixdof/problem/build_scenario.h"
-#include "sixdof/problem/legacy_deck.h"
+#include "sixdof/legacy/legacy_deck.h"
 #include "sixdof/simulation/simulate.h"
 #include "support/reference.h"
 

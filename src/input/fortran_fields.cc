@@ -1,4 +1,4 @@
-#include "sixdof/problem/fortran_fields.h"
+#include "sixdof/input/fortran_fields.h"
 
 #include <algorithm>
 #include <array>
@@ -59,16 +59,16 @@ bool CompactField(const std::string& field, std::string* out, int* trailing) {
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 
 /// An Ew.d input field. On kError `why` says what was expected.
-FieldStatus ParseFortranReal(const std::string& field, double* value, std::string* why) {
+FieldStatus ParseFortranReal(const std::string& field, const FortranEdit& edit, double* value,
+                             std::string* why) {
+  const std::string number = std::string(edit.name) + " field: a number";
   if (field.find('\t') != std::string::npos) {
-    *why = "6E12.7 field: a number, padded with blanks, not tab characters (card columns are "
-           "fixed)";
+    *why = number + ", padded with blanks, not tab characters (card columns are fixed)";
     return FieldStatus::kError;
   }
   std::string s;
   int trailing = 0;
   if (!CompactField(field, &s, &trailing)) return FieldStatus::kBlank;
-  const std::string kNumber = "6E12.7 field: a number";
   std::size_t pos = 0;
   std::string mantissa;
   if (s[pos] == '+' || s[pos] == '-') {
@@ -80,7 +80,7 @@ FieldStatus ParseFortranReal(const std::string& field, double* value, std::strin
   while (pos < s.size() && (IsDigit(s[pos]) || s[pos] == '.')) {
     if (s[pos] == '.') {
       if (point) {
-        *why = kNumber + " (one decimal point)";
+        *why = number + " (one decimal point)";
         return FieldStatus::kError;
       }
       point = true;
@@ -90,7 +90,7 @@ FieldStatus ParseFortranReal(const std::string& field, double* value, std::strin
     mantissa += s[pos++];
   }
   if (digits == 0) {
-    *why = kNumber;
+    *why = number;
     return FieldStatus::kError;
   }
   std::string exponent;
@@ -104,24 +104,25 @@ FieldStatus ParseFortranReal(const std::string& field, double* value, std::strin
     } else if (c == '+' || c == '-') {
       exponent += s[pos++];  // Fortran: a signed exponent without its letter, 1.5-03
     } else {
-      *why = kNumber;
+      *why = number;
       return FieldStatus::kError;
     }
     const std::size_t exp_start = pos;
     while (pos < s.size() && IsDigit(s[pos])) exponent += s[pos++];
     if (pos == exp_start || pos != s.size()) {
-      *why = kNumber + " (exponent: E, D or a sign, followed by digits)";
+      *why = number + " (exponent: E, D or a sign, followed by digits)";
       return FieldStatus::kError;
     }
   }
+  const std::string w = std::to_string(edit.width), d = std::to_string(edit.decimals);
   if (!point) {
-    *why = kNumber + " with a decimal point (without one, Fortran's E12.7 scales the digits "
-                     "by 1E-7)";
+    *why = number + " with a decimal point (without one, Fortran's E" + w + "." + d +
+           " scales the digits by 1E-" + d + ")";
     return FieldStatus::kError;
   }
   if (has_exponent && trailing > 0) {
-    *why = kNumber + " with its exponent right-justified in the 12 columns (Fortran reads "
-                     "trailing blanks as zeros of the exponent)";
+    *why = number + " with its exponent right-justified in the " + w +
+           " columns (Fortran reads trailing blanks as zeros of the exponent)";
     return FieldStatus::kError;
   }
   std::string normalized = mantissa;
@@ -130,7 +131,7 @@ FieldStatus ParseFortranReal(const std::string& field, double* value, std::strin
   const auto [ptr, ec] =
       std::from_chars(normalized.data(), normalized.data() + normalized.size(), v);
   if (ec != std::errc() || ptr != normalized.data() + normalized.size() || !std::isfinite(v)) {
-    *why = kNumber + " within the range of double";
+    *why = number + " within the range of double";
     return FieldStatus::kError;
   }
   *value = v;
@@ -138,10 +139,11 @@ FieldStatus ParseFortranReal(const std::string& field, double* value, std::strin
 }
 
 /// An Iw input field.
-FieldStatus ParseFortranInt(const std::string& field, long* value, std::string* why) {
+FieldStatus ParseFortranInt(const std::string& field, const FortranEdit& edit, long* value,
+                            std::string* why) {
+  const std::string integer = std::string(edit.name) + " field: an integer";
   if (field.find('\t') != std::string::npos) {
-    *why = "14I5 field: an integer, padded with blanks, not tab characters (card columns are "
-           "fixed)";
+    *why = integer + ", padded with blanks, not tab characters (card columns are fixed)";
     return FieldStatus::kError;
   }
   std::string s;
@@ -150,12 +152,12 @@ FieldStatus ParseFortranInt(const std::string& field, long* value, std::string* 
   std::size_t pos = (s[0] == '+' || s[0] == '-') ? 1 : 0;
   if (pos == s.size() || !std::all_of(s.begin() + static_cast<long>(pos), s.end(), IsDigit) ||
       s.size() - pos > 9) {
-    *why = "14I5 field: an integer";
+    *why = integer;
     return FieldStatus::kError;
   }
   if (trailing > 0) {
-    *why = "14I5 field: an integer right-justified in its 5 columns (Fortran reads trailing "
-           "blanks as zeros)";
+    *why = integer + " right-justified in its " + std::to_string(edit.width) +
+           " columns (Fortran reads trailing blanks as zeros)";
     return FieldStatus::kError;
   }
   *value = std::strtol(s.c_str(), nullptr, 10);

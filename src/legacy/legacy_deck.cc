@@ -1,7 +1,7 @@
 // The deck's structure: jobs, the ITAB/JO card, the KY table numbers, the MEMTAB tables, the
 // runs (MAIN, Table 1, labels 98, 1-8 and 100). The KY/Y meanings are deck_to_spec.cc's.
 
-#include "sixdof/problem/legacy_deck.h"
+#include "sixdof/legacy/legacy_deck.h"
 
 #include <algorithm>
 #include <fstream>
@@ -10,8 +10,8 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/problem/table_io.h"
-#include "problem/deck_cards.h"
-#include "problem/deck_to_spec.h"
+#include "legacy/deck_cards.h"
+#include "legacy/deck_to_spec.h"
 
 namespace sixdof {
 namespace {

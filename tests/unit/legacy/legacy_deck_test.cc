@@ -2,7 +2,7 @@
 // the KY/Y meanings and units, table selection by number, deck vs TOML equivalence, and bad
 // cards reported with card number, columns and expectation.
 
-#include "sixdof/problem/legacy_deck.h"
+#include "sixdof/legacy/legacy_deck.h"
 
 #include <gtest/gtest.h>
 
@@ -206,7 +206,7 @@ TEST_F(BadDeckTest, ANonNumericField) {
             std::string::npos)
       << message;
   EXPECT_NE(message.find("'  5.000000E+0X'"), std::string::npos) << message;
-  EXPECT_NE(message.find("expected a number (5E14.6"), std::string::npos) << message;
+  EXPECT_NE(message.find("expected 5E14.6 field: a number"), std::string::npos) << message;
 }
 
 TEST_F(BadDeckTest, AnIntegerThatIsNotRightJustified) {

@@ -1,6 +1,7 @@
 #pragma once
-// Trajectory metrics of the optimizer: scalars computed from one simulated trajectory on the
-// scalar T, so that a Jet simulation gives their derivatives with respect to the design.
+// Trajectory metrics of every study (optimization, identification, Monte Carlo): scalars
+// computed from one simulated trajectory on the scalar T, so that a Jet simulation gives their
+// derivatives with respect to the study's parameters.
 //
 // A metric is a reduction of a signal over a window of the sampled trajectory:
 //   "<reduce>:<signal>"  reduce: max, min, final, initial, mean, integral, integral_square;

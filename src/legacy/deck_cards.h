@@ -20,7 +20,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sixdof/problem/legacy_deck.h"
+#include "sixdof/legacy/legacy_deck.h"
 
 namespace sixdof::deck {
 

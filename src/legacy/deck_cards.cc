@@ -1,4 +1,4 @@
-#include "problem/deck_cards.h"
+#include "legacy/deck_cards.h"
 
 #include <algorithm>
 #include <charconv>
@@ -7,86 +7,17 @@
 #include <system_error>
 
 #include "sixdof/core/error.h"
-#include "sixdof/problem/fortran_fields.h"
+#include "sixdof/input/fortran_fields.h"
 
 namespace sixdof::deck {
 namespace {
 
-bool IsDigit(char c) { return c >= '0' && c <= '9'; }
-
-std::string ParseInt(const std::string& field, long* value) {
-  std::string s;
-  int trailing = 0;
-  *value = 0;
-  if (!CompactField(field, &s, &trailing)) return "";  // blank: 0
-  const std::size_t sign = (s[0] == '+' || s[0] == '-') ? 1 : 0;
-  if (sign == s.size() || !std::all_of(s.begin() + static_cast<long>(sign), s.end(), IsDigit) ||
-      s.size() - sign > 9) {
-    return "an integer (10I7: 7 columns per field)";
-  }
-  if (trailing > 0) {
-    return "an integer right-justified in its 7 columns (Fortran reads trailing blanks as "
-           "zeros)";
-  }
-  *value = std::strtol(s.c_str(), nullptr, 10);
-  return "";
-}
-
-/// An E14.6 field; "" on success, else what was expected.
-std::string ParseReal(const std::string& field, double* value) {
-  std::string s;
-  int trailing = 0;
-  *value = 0.0;
-  if (!CompactField(field, &s, &trailing)) return "";  // blank: 0
-  const std::string number = "a number (5E14.6: 14 columns per field)";
-  std::size_t pos = 0;
-  std::string text;
-  if (s[pos] == '+' || s[pos] == '-') {
-    if (s[pos] == '-') text += '-';
-    ++pos;
-  }
-  int digits = 0;
-  bool point = false;
-  while (pos < s.size() && (IsDigit(s[pos]) || s[pos] == '.')) {
-    if (s[pos] == '.') {
-      if (point) return number + " with one decimal point";
-      point = true;
-    } else {
-      ++digits;
-    }
-    text += s[pos++];
-  }
-  if (digits == 0) return number;
-  bool exponent = false;
-  if (pos < s.size()) {
-    exponent = true;
-    std::string e;
-    if (s[pos] == 'E' || s[pos] == 'e' || s[pos] == 'D' || s[pos] == 'd') {
-      ++pos;
-      if (pos < s.size() && (s[pos] == '+' || s[pos] == '-')) e += s[pos++];
-    } else if (s[pos] == '+' || s[pos] == '-') {
-      e += s[pos++];  // Fortran: 1.5-03
-    } else {
-      return number;
-    }
-    const std::size_t start = pos;
-    while (pos < s.size() && IsDigit(s[pos])) e += s[pos++];
-    if (pos == start || pos != s.size()) return number + " (exponent: E, D or a sign, then digits)";
-    text += "e" + e;
-  }
-  if (!point) {
-    return number + " with a decimal point (without one, Fortran's E14.6 scales the digits by "
-                    "1E-6)";
-  }
-  if (exponent && trailing > 0) {
-    return number + " with its exponent right-justified in the 14 columns (Fortran reads "
-                    "trailing blanks as zeros of the exponent)";
-  }
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), *value);
-  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(*value)) {
-    return number + " within the range of double";
-  }
-  return "";
+/// A field of the deck; blank reads as 0. "" on success, else what was expected.
+template <typename V, typename Parse>
+std::string ParseField(const std::string& field, V* value, Parse parse) {
+  std::string why;
+  *value = V{};
+  return parse(field, value, &why) == FieldStatus::kError ? why : std::string();
 }
 
 }  // namespace
@@ -99,15 +30,7 @@ std::string FieldName(const Field& field, const std::string& what) {
 }
 
 Cards::Cards(std::string_view text, std::string source) : source_(std::move(source)) {
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines_.emplace_back(line);
-    start = end + 1;
-  }
+  for (std::string_view line : SplitLines(text)) lines_.emplace_back(line);
 }
 
 std::string_view Cards::Card(int number) const {
@@ -159,7 +82,9 @@ long Cards::ReadInt(int card, int k, const std::string& what, Field* where) cons
   const int first = 1 + k * kIntWidth;
   const std::string text = CardField(Card(card), first, kIntWidth);
   long value = 0;
-  const std::string problem = ParseInt(text, &value);
+  const std::string problem = ParseField(text, &value, [](const std::string& f, long* v, std::string* w) {
+    return ParseFortranInt(f, kDeckInt, v, w);
+  });
   if (!problem.empty()) Fail(card, first, first + kIntWidth - 1, what, problem);
   if (where != nullptr) *where = {card, first, first + kIntWidth - 1, text};
   return value;
@@ -169,7 +94,9 @@ double Cards::ReadReal(int card, int k, const std::string& what, Field* where) c
   const int first = 1 + k * kRealWidth;
   const std::string text = CardField(Card(card), first, kRealWidth);
   double value = 0.0;
-  const std::string problem = ParseReal(text, &value);
+  const std::string problem = ParseField(text, &value, [](const std::string& f, double* v, std::string* w) {
+    return ParseFortranReal(f, kDeckReal, v, w);
+  });
   if (!problem.empty()) Fail(card, first, first + kRealWidth - 1, what, problem);
   if (where != nullptr) *where = {card, first, first + kRealWidth - 1, text};
   return value;

@@ -1,7 +1,7 @@
 // MAIN's echo (FORMATs 1002-1004), OUT (Table 6: FORMATs 1-14, the page logic of labels
 // 100-320) and TERM's orthogonality print (FORMAT 100), from a run's samples.
 
-#include "sixdof/problem/legacy_listing.h"
+#include "sixdof/legacy/legacy_listing.h"
 
 #include <array>
 #include <numeric>
@@ -10,7 +10,7 @@
 #include "sixdof/core/units.h"
 #include "sixdof/dynamics/dynamics.h"
 #include "sixdof/simulation/output_row.h"
-#include "problem/fortran_format.h"
+#include "legacy/fortran_format.h"
 
 namespace sixdof {
 namespace {
