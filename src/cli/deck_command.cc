@@ -1,17 +1,14 @@
 #include "cli/deck_command.h"
 
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <vector>
 
 #include "cli/exit_codes.h"
-#include "sixdof/problem/build_scenario.h"
+#include "sixdof/legacy/deck_outputs.h"
 #include "sixdof/legacy/legacy_deck.h"
 #include "sixdof/legacy/legacy_listing.h"
-#include "sixdof/problem/write_problem.h"
-#include "sixdof/problem/write_results.h"
-#include "sixdof/simulation/simulate.h"
+#include "sixdof/study/run_problem.h"
 
 namespace sixdof::cli {
 
@@ -37,45 +34,37 @@ int RunDeckCommand(const DeckOptions& options) {
       options.out_dir.empty()
           ? std::filesystem::path("results") / std::filesystem::path(options.deck_file).stem()
           : std::filesystem::path(options.out_dir);
-
+  OutputSet files(out);
   if (options.to_toml) {
-    std::filesystem::create_directories(out);
-    for (const DeckRun& run : deck.runs) {
-      const std::string name = "run_" + std::to_string(run.index) + ".toml";
-      WriteFileAtomically(out, name, FormatResolvedProblem(run.spec));
-      if (!options.quiet) std::cout << "sixdof deck: wrote " << (out / name).string() << "\n";
+    AddDeckTomlFiles(deck, &files);
+    for (const std::filesystem::path& path : files.Commit()) {
+      if (!options.quiet) std::cout << "sixdof deck: wrote " << path.string() << "\n";
     }
     return kExitOk;
   }
-
-  // Every scenario is built before anything is written.
+  // Every scenario is built before anything is simulated or written.
   std::vector<Scenario<double>> scenarios;
   for (const DeckRun& run : deck.runs) {
-    scenarios.push_back(BuildScenario<double>(run.spec));
-    scenarios.back().output.every_steps = DeckSampleStride(run);  // listing.txt's steps
+    sixdof::RunOptions run_options;
+    run_options.every_steps = DeckSampleStride(run);  // listing.txt's steps
+    scenarios.push_back(PrepareRun(run.spec, run_options));
   }
+  std::vector<RunResult> results;
+  for (std::size_t i = 0; i < deck.runs.size(); ++i) {
+    results.push_back(RunScenario(std::move(scenarios[i])));
+    const RunResult& r = results.back();
+    AddDeckRunFiles(deck, deck.runs[i], r.scenario, r.result, r.wall_time_s, &files);
+  }
+  files.Commit();
   int exit_code = kExitOk;
   for (std::size_t i = 0; i < deck.runs.size(); ++i) {
     const DeckRun& run = deck.runs[i];
-    const Scenario<double>& scenario = scenarios[i];
-    const auto start = std::chrono::steady_clock::now();
-    const SimulationResult<double> result = Simulate(scenario);
-    const double wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const SimulationResult<double> printed =
-        DeckPrintedSamples(run, result, DeckSampleStride(run));
-    const std::filesystem::path dir = out / ("run_" + std::to_string(run.index));
-    std::filesystem::create_directories(dir);
-    WriteFileAtomically(dir, "trajectory.csv", FormatTrajectoryCsv(scenario.model, printed));
-    WriteFileAtomically(dir, "listing.txt", FormatDeckListing(deck, run, scenario.model, result));
-    WriteFileAtomically(dir, "summary.json",
-                        FormatSummaryJson(run.spec, scenario, printed, wall_time_s));
-    WriteFileAtomically(dir, "problem.resolved.toml", FormatResolvedProblem(run.spec));
+    const SimulationResult<double>& result = results[i].result;
     if (!options.quiet) {
       std::cout << "sixdof deck: run " << run.index << " (KY(2) = " << run.ky[2]
                 << "): " << ToString(result.status) << " (" << ToString(result.reason)
                 << ") at t = " << result.final_sample().time_s << " s after "
-                << result.stats.steps << " steps; wrote " << dir.string()
+                << result.stats.steps << " steps; wrote " << (out / DeckRunFolder(run)).string()
                 << "/{trajectory.csv,listing.txt,summary.json,problem.resolved.toml}\n";
     }
     if (!result.ok()) {

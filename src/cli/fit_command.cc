@@ -10,10 +10,6 @@
 #include "sixdof/core/error.h"
 #include "sixdof/identification/fit.h"
 #include "sixdof/identification/write_fit.h"
-#include "sixdof/problem/build_scenario.h"
-#include "sixdof/problem/write_problem.h"
-#include "sixdof/problem/write_results.h"
-#include "sixdof/simulation/simulate.h"
 
 namespace sixdof::cli {
 namespace {
@@ -35,19 +31,6 @@ void ApplyOverrides(const FitCommandOptions& o, FitSpec* spec) {
   }
   if (o.max_iterations >= 0) spec->options.max_iterations = o.max_iterations;
   if (o.threads > 0) spec->options.num_threads = o.threads;
-}
-
-/// Per flight: the fitted trajectory (the base problem's own output sampling) and fitted.toml.
-void WriteFlights(const FitSpec& spec, const FitSummary& summary, const fs::path& out) {
-  for (std::size_t f = 0; f < spec.flights.size(); ++f) {
-    const fs::path dir = out / "flights" / spec.flights[f].name;
-    fs::create_directories(dir);
-    const ProblemSpec& fitted = summary.fitted_problems[f];
-    WriteFileAtomically(dir, "fitted.toml", FormatResolvedProblem(fitted));
-    const Scenario<double> scenario = BuildScenario<double>(fitted);
-    const SimulationResult<double> result = Simulate(scenario);
-    WriteFileAtomically(dir, "trajectory.csv", FormatTrajectoryCsv(scenario.model, result));
-  }
 }
 
 void PrintSummary(const FitSpec& spec, const FitSummary& s, const fs::path& out) {
@@ -90,12 +73,9 @@ int RunFitCommand(const FitCommandOptions& options) {
   if (!options.quiet) spec.options.log = [](const std::string& line) { std::cerr << line << "\n"; };
   const FitSummary summary = Fit(spec);
   const fs::path out = options.out_dir.empty() ? fs::path("results") / spec.name : fs::path(options.out_dir);
-  fs::create_directories(out);
-  WriteFileAtomically(out, "fit.json", FormatFitJson(spec, summary));
-  if (summary.termination != "FAILURE") {
-    WriteFileAtomically(out, "residuals.csv", FormatResidualsCsv(spec, summary));
-    WriteFlights(spec, summary, out);
-  }
+  OutputSet files(out);
+  AddFitFiles(spec, summary, &files);
+  files.Commit();
   if (!options.quiet) PrintSummary(spec, summary, out);
   if (!summary.converged) {
     std::cerr << "sixdof fit: not converged: " << summary.termination << ": " << summary.message << "\n";

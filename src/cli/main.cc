@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sixdof ") + SIXDOF_VERSION);
   app.require_subcommand(1);
 
-  RunOptions run_options;
+  RunCommandOptions run_options;
   SetUpRunCommand(app, run_options);
   DeckOptions deck_options;
   SetUpDeckCommand(app, deck_options);

@@ -10,7 +10,7 @@
 #include "sixdof/identification/synthetic.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/validate_problem.h"
-#include "sixdof/problem/write_results.h"
+#include "sixdof/core/output_set.h"
 
 namespace sixdof::cli {
 
@@ -71,8 +71,9 @@ int RunMeasureCommand(const MeasureOptions& options) {
       "columns " + columns + "; sigma " + sigmas + "; every " + every + " s"};
   const std::filesystem::path out(options.out_file);
   const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
-  std::filesystem::create_directories(dir);
-  WriteFileAtomically(dir, out.filename().string(), FormatMeasurementsCsv(m, comment));
+  OutputSet files(dir);
+  files.Add(out.filename(), FormatMeasurementsCsv(m, comment));
+  files.Commit();
   if (!options.quiet) {
     std::cout << "sixdof measure: wrote " << m.time_s.size() << " rows, " << m.CountObservations()
               << " values to " << out.string() << "\n";

@@ -10,12 +10,8 @@
 #include "sixdof/core/error.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
-#include "sixdof/optimization/optimization_output.h"
 #include "sixdof/optimization/optimize.h"
-#include "sixdof/problem/build_scenario.h"
-#include "sixdof/problem/write_problem.h"
-#include "sixdof/problem/write_results.h"
-#include "sixdof/simulation/simulate.h"
+#include "sixdof/optimization/write_optimization.h"
 
 namespace sixdof::cli {
 namespace {
@@ -152,34 +148,15 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   }
   const OptimizationResult result = Optimize(problem, callbacks);
 
-  // The initial and the optimal flight, in double.
-  const ProblemSpec initial_spec = problem.SpecAt(problem.InitialPoint());
-  const ProblemSpec optimal_spec = problem.SpecAt(result.x);
-  const Scenario<double> s0 = BuildScenario<double>(initial_spec);
-  const SimulationResult<double> r0 = Simulate(s0);
-  const auto sim_start = std::chrono::steady_clock::now();
-  const Scenario<double> s1 = BuildScenario<double>(optimal_spec);
-  const SimulationResult<double> r1 = Simulate(s1);
-  const double sim_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
-  const FlightReport before = MakeFlightReport(s0.model, r0);
-  const FlightReport after = MakeFlightReport(s1.model, r1);
-
   const std::filesystem::path out = options.out_dir.empty() ? DefaultOut(options.file)
                                                             : std::filesystem::path(options.out_dir);
-  std::filesystem::create_directories(out / "plots");
-  WriteFileAtomically(out, "optimization.csv", FormatOptimizationCsv(problem, result));
-  WriteFileAtomically(out, "optimum.toml", FormatResolvedProblem(optimal_spec));
-  WriteFileAtomically(out, "trajectory.csv", FormatTrajectoryCsv(s1.model, r1));
-  WriteFileAtomically(out, "summary.json", FormatSummaryJson(optimal_spec, s1, r1, sim_time));
-  WriteFileAtomically(out, "trajectory_initial.csv", FormatTrajectoryCsv(s0.model, r0));
-  const std::vector<double> exact_before = ExactMetrics(problem, s0.model, r0);
-  const std::vector<double> exact_after = ExactMetrics(problem, s1.model, r1);
-  WriteFileAtomically(out, "optimization.json",
-                      FormatOptimizationJson(problem, result, before, after, exact_before, exact_after));
-  WriteFileAtomically(out / "plots", "total_aoa.svg",
-                      FormatAoaPlotSvg(spec.name + ": total angle of attack", before, after));
-  WriteFileAtomically(out / "plots", "convergence.svg",
-                      FormatConvergencePlotSvg(spec.name + ": objective per iteration", result));
+  OutputSet files(out);
+  const OptimizationReport report = AddOptimizationFiles(problem, result, &files);
+  files.Commit();
+  const FlightReport& before = report.before;
+  const FlightReport& after = report.after;
+  const std::vector<double>& exact_before = report.exact_before;
+  const std::vector<double>& exact_after = report.exact_after;
 
   if (!options.quiet) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();

@@ -1,18 +1,13 @@
 #include "cli/run_command.h"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 
 #include "cli/exit_codes.h"
-#include "sixdof/analysis/resonance_report.h"
-#include "sixdof/problem/build_scenario.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/validate_problem.h"
-#include "sixdof/problem/write_problem.h"
-#include "sixdof/problem/write_results.h"
-#include "sixdof/simulation/simulate.h"
+#include "sixdof/study/run_problem.h"
 
 namespace sixdof::cli {
 
@@ -43,7 +38,7 @@ void PrintResonanceEvents(const ResonanceReport& report) {
 
 }  // namespace
 
-void SetUpRunCommand(CLI::App& app, RunOptions& options) {
+void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
   CLI::App* run = app.add_subcommand(
       "run", "Simulate one trajectory from a problem file and write trajectory.csv, "
              "summary.json and problem.resolved.toml.");
@@ -61,37 +56,29 @@ void SetUpRunCommand(CLI::App& app, RunOptions& options) {
   run->add_flag("--quiet", options.quiet, "Print nothing but errors");
 }
 
-int RunRunCommand(const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
+int RunRunCommand(const RunCommandOptions& options) {
   ProblemSpec spec = LoadProblem(options.problem_file, options.set_overrides);
   ValidateProblem(spec);
-  const Scenario<double> scenario = BuildScenario<double>(spec);
-
-  const SimulationResult<double> result = Simulate(scenario);
-  const double wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sixdof::RunOptions run_options;
+  run_options.resonance = options.resonance || spec.analysis.resonance;
+  const RunResult run = RunProblem(spec, run_options);
 
   const std::filesystem::path out =
       options.out_dir.empty()
           ? std::filesystem::path("results") / std::filesystem::path(options.problem_file).stem()
           : std::filesystem::path(options.out_dir);
-  const bool resonance = options.resonance || spec.analysis.resonance;
-  const ResonanceReport report =
-      resonance ? AnalyzeResonance(scenario.model, result) : ResonanceReport{};
-  std::filesystem::create_directories(out);
-  WriteFileAtomically(out, "trajectory.csv", FormatTrajectoryCsv(scenario.model, result));
-  if (resonance) WriteFileAtomically(out, "resonance.csv", FormatResonanceCsv(report.rows));
-  WriteFileAtomically(out, "summary.json", FormatSummaryJson(spec, scenario, result, wall_time_s,
-                                                             resonance ? &report : nullptr));
-  WriteFileAtomically(out, "problem.resolved.toml", FormatResolvedProblem(spec));
+  OutputSet files(out);
+  AddRunFiles(spec, run, &files);
+  files.Commit();
 
+  const SimulationResult<double>& result = run.result;
   if (!options.quiet) {
     std::cout << "sixdof run: " << ToString(result.status) << " (" << ToString(result.reason)
               << ") at t = " << result.final_sample().time_s << " s after "
               << result.stats.steps << " steps; wrote " << out.string()
-              << (resonance ? "/{trajectory.csv,resonance.csv,summary.json,problem.resolved.toml}\n"
-                            : "/{trajectory.csv,summary.json,problem.resolved.toml}\n");
-    if (resonance) PrintResonanceEvents(report);
+              << (run.resonance ? "/{trajectory.csv,resonance.csv,summary.json,problem.resolved.toml}\n"
+                                : "/{trajectory.csv,summary.json,problem.resolved.toml}\n");
+    if (run.resonance) PrintResonanceEvents(*run.resonance);
   }
   if (!result.ok()) {
     std::cerr << "sixdof run: simulation stopped: " << ToString(result.status) << ": "

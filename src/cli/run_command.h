@@ -8,7 +8,7 @@
 
 namespace sixdof::cli {
 
-struct RunOptions {
+struct RunCommandOptions {
   std::string problem_file;
   std::string out_dir;  ///< default results/<problem file stem>/
   std::vector<std::string> set_overrides;
@@ -16,7 +16,7 @@ struct RunOptions {
   bool quiet = false;
 };
 
-void SetUpRunCommand(CLI::App& app, RunOptions& options);
-int RunRunCommand(const RunOptions& options);
+void SetUpRunCommand(CLI::App& app, RunCommandOptions& options);
+int RunRunCommand(const RunCommandOptions& options);
 
 }  // namespace sixdof::cli

@@ -2,6 +2,9 @@
 
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
+#include "sixdof/problem/write_problem.h"
+#include "sixdof/problem/write_results.h"
+#include "sixdof/study/run_problem.h"
 
 namespace sixdof {
 
@@ -99,6 +102,19 @@ std::string FormatResidualsCsv(const FitSpec& spec, const FitSummary& s) {
             FormatNumber(r.residual / r.sigma) + "," + (r.sigma_estimated ? "estimated" : "given") + "\n";
   }
   return text;
+}
+
+void AddFitFiles(const FitSpec& spec, const FitSummary& summary, OutputSet* out) {
+  out->Add("fit.json", FormatFitJson(spec, summary));
+  if (summary.termination == "FAILURE") return;
+  out->Add("residuals.csv", FormatResidualsCsv(spec, summary));
+  for (std::size_t f = 0; f < spec.flights.size(); ++f) {
+    const std::string dir = "flights/" + spec.flights[f].name + "/";
+    const ProblemSpec& fitted = summary.fitted_problems[f];
+    out->Add(dir + "fitted.toml", FormatResolvedProblem(fitted));
+    const RunResult run = RunProblem(fitted);
+    out->Add(dir + "trajectory.csv", FormatTrajectoryCsv(run.scenario.model, run.result));
+  }
 }
 
 }  // namespace sixdof

@@ -87,17 +87,4 @@ std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& s
   return j.str();
 }
 
-void WriteFileAtomically(const std::filesystem::path& dir, const std::string& name,
-                         const std::string& content) {
-  const std::filesystem::path target = dir / name;
-  const std::filesystem::path temporary = dir / ("." + name + ".tmp");
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    out << content;
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::filesystem::rename(temporary, target);
-}
-
 }  // namespace sixdof

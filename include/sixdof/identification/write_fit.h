@@ -1,9 +1,10 @@
 #pragma once
-// The result files of `sixdof fit`: fit.json and residuals.csv (the fitted trajectories and
-// fitted.toml per flight are written with problem/write_results.h and write_problem.h).
+// The result files of `sixdof fit`: fit.json, residuals.csv, and per flight the fitted problem
+// (fitted.toml) and its trajectory (flown once more by study/run_problem.h).
 
 #include <string>
 
+#include "sixdof/core/output_set.h"
 #include "sixdof/identification/fit.h"
 #include "sixdof/identification/fit_spec.h"
 
@@ -22,5 +23,9 @@ std::string FormatFitJson(const FitSpec& spec, const FitSummary& summary);
 /// (fitted - measured, angles wrapped to (-180, 180] deg), sigma, normalized (residual / sigma),
 /// sigma_source ("given" or "estimated").
 std::string FormatResidualsCsv(const FitSpec& spec, const FitSummary& summary);
+
+/// fit.json; unless the solver failed, residuals.csv and flights/<name>/{fitted.toml,
+/// trajectory.csv} (the flight's own output sampling).
+void AddFitFiles(const FitSpec& spec, const FitSummary& summary, OutputSet* out);
 
 }  // namespace sixdof

@@ -1,6 +1,6 @@
 #pragma once
-// The files of `sixdof run`: trajectory.csv, summary.json, problem.resolved.toml. Each is
-// written to a temporary file in the output folder and renamed into place.
+// The texts of `sixdof run`'s trajectory.csv and summary.json (written as one set by
+// core/output_set.h).
 
 #include <filesystem>
 #include <string>
@@ -22,10 +22,5 @@ std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResu
 std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
                               const SimulationResult<double>& result, double wall_time_s,
                               const ResonanceReport* resonance = nullptr);
-
-/// Writes `content` to dir/name atomically (temporary file + rename). Throws
-/// std::runtime_error naming the path when it cannot.
-void WriteFileAtomically(const std::filesystem::path& dir, const std::string& name,
-                         const std::string& content);
 
 }  // namespace sixdof

@@ -1,0 +1,25 @@
+#pragma once
+// The result files of `sixdof optimize`: the initial and the optimal design flown once more in
+// double (study/run_problem.h), then optimization.json, optimization.csv, optimum.toml, the
+// optimal trajectory.csv and summary.json, trajectory_initial.csv, plots/total_aoa.svg and
+// plots/convergence.svg (optimization_output.h formats them).
+
+#include <vector>
+
+#include "sixdof/core/output_set.h"
+#include "sixdof/optimization/optimization_output.h"
+
+namespace sixdof {
+
+/// The before/after numbers the files report (for the command's printout).
+struct OptimizationReport {
+  FlightReport before;
+  FlightReport after;
+  std::vector<double> exact_before;  ///< ExactMetrics of the initial design
+  std::vector<double> exact_after;   ///< ... of the optimum
+};
+
+OptimizationReport AddOptimizationFiles(const DesignProblem& problem, const OptimizationResult& result,
+                                        OutputSet* out);
+
+}  // namespace sixdof
