@@ -126,131 +126,155 @@ MeasurementSet ReadMeasurements(const std::filesystem::path& file) {
   return ParseMeasurements(text, file.string());
 }
 
-MeasurementSet ParseMeasurements(std::string_view text, const std::string& source_name) {
-  MeasurementSet m;
-  m.source = source_name;
-  IssueList issues(source_name);
+namespace {
 
-  // Header and data lines, with their line numbers.
+/// Header and data lines (not blank, not a # comment), with their line numbers.
+std::vector<std::pair<int, std::string_view>> DataLines(std::string_view text) {
   std::vector<std::pair<int, std::string_view>> lines;
-  {
-    std::size_t start = 0;
-    int number = 0;
-    while (start < text.size()) {
-      const std::size_t end = std::min(text.find('\n', start), text.size());
-      ++number;
-      const std::string_view line = Trim(text.substr(start, end - start));
-      if (!line.empty() && line.front() != '#') lines.emplace_back(number, line);
-      start = end + 1;
+  std::size_t start = 0;
+  int number = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    ++number;
+    const std::string_view line = Trim(text.substr(start, end - start));
+    if (!line.empty() && line.front() != '#') lines.emplace_back(number, line);
+    start = end + 1;
+  }
+  return lines;
+}
+
+/// What each header column is: time, an observable (its index in m.columns), or its sigma.
+struct HeaderLayout {
+  std::vector<std::string_view> names;
+  int time_column = -1;
+  std::vector<int> role;       ///< index into m.columns, or -1 for time
+  std::vector<bool> is_sigma;
+};
+
+/// The sigma columns, once every observable is known.
+void ReadSigmaColumns(int header_line, const std::map<std::string, std::size_t, std::less<>>& seen,
+                      MeasurementSet* m, HeaderLayout* h, IssueList* issues) {
+  for (std::size_t j = 0; j < h->names.size(); ++j) {
+    const std::string_view name = h->names[j];
+    if (!name.ends_with(kSigmaSuffix) || seen.find(name)->second != j + 1) continue;
+    const std::string_view base = name.substr(0, name.size() - kSigmaSuffix.size());
+    if (!IsObservableColumn(base)) continue;
+    bool found = false;
+    for (std::size_t c = 0; c < m->columns.size(); ++c) {
+      if (m->columns[c].name == base) {
+        h->role[j] = static_cast<int>(c);
+        h->is_sigma[j] = true;
+        found = true;
+      }
+    }
+    if (!found) {
+      issues->Add(header_line, ColumnKey(name, j + 1), std::string(name),
+                  "a sigma column of an observable that the file has (no column " +
+                      std::string(base) + ")");
     }
   }
-  if (lines.empty()) {
-    issues.Add(0, "", "", "a header line starting with time_s, then one row per measurement time");
-    issues.ThrowIfAny();
-  }
+}
 
-  // Header: time_s, observables, <observable>_sigma.
-  const auto [header_line, header_text] = lines.front();
-  const std::vector<std::string_view> header = SplitCells(header_text);
-  int time_column = -1;
+/// Header: time_s, observables, <observable>_sigma.
+HeaderLayout ReadHeader(int header_line, std::string_view header_text, MeasurementSet* m,
+                        IssueList* issues) {
+  HeaderLayout h;
+  h.names = SplitCells(header_text);
+  h.role.assign(h.names.size(), -1);
+  h.is_sigma.assign(h.names.size(), false);
   std::map<std::string, std::size_t, std::less<>> seen;
-  std::vector<int> role(header.size(), -1);        // index into m.columns, or -1 for time
-  std::vector<bool> is_sigma(header.size(), false);
   const std::vector<std::string_view> observables = ObservableColumnNames();
-  for (std::size_t j = 0; j < header.size(); ++j) {
-    const std::string_view name = header[j];
+  for (std::size_t j = 0; j < h.names.size(); ++j) {
+    const std::string_view name = h.names[j];
     if (!seen.emplace(std::string(name), j + 1).second) {
-      issues.Add(header_line, ColumnKey(name, j + 1), std::string(name),
-                 "each column once (also column " + std::to_string(seen[std::string(name)]) + ")");
+      issues->Add(header_line, ColumnKey(name, j + 1), std::string(name),
+                  "each column once (also column " + std::to_string(seen.find(name)->second) + ")");
       continue;
     }
     if (name == "time_s") {
-      time_column = static_cast<int>(j);
+      h.time_column = static_cast<int>(j);
     } else if (IsObservableColumn(name)) {
-      role[j] = static_cast<int>(m.columns.size());
-      m.columns.push_back({std::string(name), FindOutputColumn(name), static_cast<int>(j + 1), {}, {}});
+      h.role[j] = static_cast<int>(m->columns.size());
+      m->columns.push_back({std::string(name), FindOutputColumn(name), static_cast<int>(j + 1), {}, {}});
     } else if (!name.ends_with(kSigmaSuffix) || !IsObservableColumn(name.substr(0, name.size() - kSigmaSuffix.size()))) {
       std::string expected = "time_s, a trajectory.csv column other than time_s and step_s, or "
                              "<column>_sigma";
       if (const auto near = NearestName(name, observables)) {
         expected += "; did you mean " + std::string(*near) + "?";
       }
-      issues.Add(header_line, ColumnKey(name, j + 1), std::string(name), expected);
+      issues->Add(header_line, ColumnKey(name, j + 1), std::string(name), expected);
     }
   }
-  // Sigma columns, now that every observable is known.
-  for (std::size_t j = 0; j < header.size(); ++j) {
-    const std::string_view name = header[j];
-    if (!name.ends_with(kSigmaSuffix) || seen[std::string(name)] != j + 1) continue;
-    const std::string_view base = name.substr(0, name.size() - kSigmaSuffix.size());
-    if (!IsObservableColumn(base)) continue;
-    bool found = false;
-    for (std::size_t c = 0; c < m.columns.size(); ++c) {
-      if (m.columns[c].name == base) {
-        role[j] = static_cast<int>(c);
-        is_sigma[j] = true;
-        found = true;
-      }
-    }
-    if (!found) {
-      issues.Add(header_line, ColumnKey(name, j + 1), std::string(name),
-                 "a sigma column of an observable that the file has (no column " +
-                     std::string(base) + ")");
-    }
+  ReadSigmaColumns(header_line, seen, m, &h, issues);
+  if (h.time_column < 0) issues->Add(header_line, "header", std::string(header_text), "a time_s column");
+  if (m->columns.empty()) {
+    issues->Add(header_line, "header", std::string(header_text),
+                "at least one observable column (a trajectory.csv column name)");
   }
-  if (time_column < 0) issues.Add(header_line, "header", std::string(header_text), "a time_s column");
-  if (m.columns.empty()) {
-    issues.Add(header_line, "header", std::string(header_text),
-               "at least one observable column (a trajectory.csv column name)");
-  }
-  issues.ThrowIfAny();
-  for (std::size_t j = 0; j < header.size(); ++j) {
-    if (is_sigma[j]) m.columns[static_cast<std::size_t>(role[j])].sigma.clear();
-  }
+  return h;
+}
 
-  // Rows.
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t r = 1; r < lines.size(); ++r) {
-    const auto [line, row_text] = lines[r];
-    const std::vector<std::string_view> cells = SplitCells(row_text);
-    if (cells.size() != header.size()) {
-      issues.Add(line, "row", std::string(row_text),
-                 std::to_string(header.size()) + " comma-separated cells, one per header column (found " +
-                     std::to_string(cells.size()) + ")");
-      continue;
-    }
-    const std::string_view time_cell = cells[static_cast<std::size_t>(time_column)];
-    const auto time = ParseNumber(time_cell);
-    if (!time) {
-      issues.Add(line, ColumnKey("time_s", static_cast<std::size_t>(time_column) + 1),
-                 std::string(time_cell), "a finite number of seconds (time is never missing)");
-      continue;
-    }
-    if (!m.time_s.empty() && !(*time > m.time_s.back())) {
-      issues.Add(line, ColumnKey("time_s", static_cast<std::size_t>(time_column) + 1),
-                 std::string(time_cell),
-                 "strictly increasing times: greater than " + FormatNumber(m.time_s.back()) +
-                     " on line " + std::to_string(m.lines.back()));
-      continue;
-    }
-    m.time_s.push_back(*time);
-    m.lines.push_back(line);
-    for (MeasuredColumn& c : m.columns) c.values.push_back(nan);
-    for (std::size_t j = 0; j < header.size(); ++j) {
-      if (role[j] < 0) continue;
-      MeasuredColumn& c = m.columns[static_cast<std::size_t>(role[j])];
-      if (is_sigma[j] && c.sigma.size() < m.time_s.size()) c.sigma.resize(m.time_s.size(), nan);
-      if (IsMissing(cells[j])) continue;
-      const auto value = ParseNumber(cells[j]);
-      if (!value || (is_sigma[j] && !(*value > 0.0))) {
-        issues.Add(line, ColumnKey(header[j], j + 1), std::string(cells[j]),
-                   is_sigma[j] ? "a standard deviation > 0, or an empty cell or NA when not given"
-                               : "a finite number, or an empty cell or NA for a missing value");
-        continue;
-      }
-      (is_sigma[j] ? c.sigma.back() : c.values.back()) = *value;
-    }
+/// One data row into m (its time, then its values and sigmas); issues for bad cells.
+void ReadRow(int line, std::string_view row_text, const HeaderLayout& h, MeasurementSet* m,
+             IssueList* issues) {
+  const std::vector<std::string_view> cells = SplitCells(row_text);
+  if (cells.size() != h.names.size()) {
+    issues->Add(line, "row", std::string(row_text),
+                std::to_string(h.names.size()) + " comma-separated cells, one per header column (found " +
+                    std::to_string(cells.size()) + ")");
+    return;
   }
+  const std::string_view time_cell = cells[static_cast<std::size_t>(h.time_column)];
+  const auto time = ParseNumber(time_cell);
+  const std::string time_key = ColumnKey("time_s", static_cast<std::size_t>(h.time_column) + 1);
+  if (!time) {
+    issues->Add(line, time_key, std::string(time_cell), "a finite number of seconds (time is never missing)");
+    return;
+  }
+  if (!m->time_s.empty() && !(*time > m->time_s.back())) {
+    issues->Add(line, time_key, std::string(time_cell),
+                "strictly increasing times: greater than " + FormatNumber(m->time_s.back()) +
+                    " on line " + std::to_string(m->lines.back()));
+    return;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  m->time_s.push_back(*time);
+  m->lines.push_back(line);
+  for (MeasuredColumn& c : m->columns) c.values.push_back(nan);
+  for (std::size_t j = 0; j < h.names.size(); ++j) {
+    if (h.role[j] < 0) continue;
+    MeasuredColumn& c = m->columns[static_cast<std::size_t>(h.role[j])];
+    if (h.is_sigma[j] && c.sigma.size() < m->time_s.size()) c.sigma.resize(m->time_s.size(), nan);
+    if (IsMissing(cells[j])) continue;
+    const auto value = ParseNumber(cells[j]);
+    if (!value || (h.is_sigma[j] && !(*value > 0.0))) {
+      issues->Add(line, ColumnKey(h.names[j], j + 1), std::string(cells[j]),
+                  h.is_sigma[j] ? "a standard deviation > 0, or an empty cell or NA when not given"
+                                : "a finite number, or an empty cell or NA for a missing value");
+      continue;
+    }
+    (h.is_sigma[j] ? c.sigma.back() : c.values.back()) = *value;
+  }
+}
+
+}  // namespace
+
+MeasurementSet ParseMeasurements(std::string_view text, const std::string& source_name) {
+  MeasurementSet m;
+  m.source = source_name;
+  IssueList issues(source_name);
+  const std::vector<std::pair<int, std::string_view>> lines = DataLines(text);
+  if (lines.empty()) {
+    issues.Add(0, "", "", "a header line starting with time_s, then one row per measurement time");
+    issues.ThrowIfAny();
+  }
+  const auto [header_line, header_text] = lines.front();
+  const HeaderLayout header = ReadHeader(header_line, header_text, &m, &issues);
+  issues.ThrowIfAny();
+  for (std::size_t j = 0; j < header.names.size(); ++j) {
+    if (header.is_sigma[j]) m.columns[static_cast<std::size_t>(header.role[j])].sigma.clear();
+  }
+  for (std::size_t r = 1; r < lines.size(); ++r) ReadRow(lines[r].first, lines[r].second, header, &m, &issues);
   if (issues.empty() && m.CountObservations() == 0) {
     issues.Add(lines.front().first, "", "", "at least one row with a measured value");
   }

@@ -7,6 +7,63 @@
 #include "sixdof/study/run_problem.h"
 
 namespace sixdof {
+namespace {
+
+void WriteParameters(const FitSummary& s, JsonWriter& j) {
+  j.BeginArray("parameters");
+  for (const ParameterEstimate& p : s.parameters) {
+    j.BeginObject();
+    j.String("name", p.name).String("path", p.path);
+    if (p.paths.size() > 1) {
+      j.BeginArray("tied_paths");
+      for (const std::string& path : p.paths) j.String({}, path);
+      j.EndArray();
+    }
+    if (p.flight.empty()) j.Null("flight"); else j.String("flight", p.flight);
+    j.Number("initial", p.initial).Number("estimate", p.estimate).Number("std_error", p.std_error);
+    if (p.lower) j.Number("lower", *p.lower); else j.Null("lower");
+    if (p.upper) j.Number("upper", *p.upper); else j.Null("upper");
+    j.Bool("at_bound", p.at_bound);
+    j.EndObject();
+  }
+  j.EndArray();
+}
+
+void WriteCovariance(const FitSummary& s, JsonWriter& j) {
+  j.BeginObject("covariance");
+  j.Bool("available", s.covariance_available);
+  j.String("message", s.covariance_message);
+  j.Number("condition_number", s.condition_number);
+  j.BeginArray("unidentifiable_parameters");
+  for (const std::string& name : s.unidentifiable) j.String({}, name);
+  j.EndArray();
+  j.EndObject();
+
+  j.BeginArray("correlation");
+  if (s.covariance_available) {
+    for (Eigen::Index r = 0; r < s.correlation.rows(); ++r) {
+      j.BeginArray();
+      for (Eigen::Index c = 0; c < s.correlation.cols(); ++c) j.Number(s.correlation(r, c));
+      j.EndArray();
+    }
+  }
+  j.EndArray();
+}
+
+void WriteStatistics(const FitSummary& s, JsonWriter& j) {
+  j.BeginArray("residual_statistics");
+  for (const ObservableStatistics& st : s.statistics) {
+    j.BeginObject();
+    j.String("flight", st.flight).String("column", st.column).Integer("count", st.count);
+    j.String("sigma_source", st.sigma_estimated ? "estimated" : "given").Number("sigma", st.sigma);
+    j.Number("rms", st.rms).Number("max_abs", st.max_abs);
+    j.Number("rms_normalized", st.rms_normalized).Number("max_abs_normalized", st.max_abs_normalized);
+    j.EndObject();
+  }
+  j.EndArray();
+}
+
+}  // namespace
 
 std::string FormatFitJson(const FitSpec& spec, const FitSummary& s) {
   JsonWriter j;
@@ -30,53 +87,9 @@ std::string FormatFitJson(const FitSpec& spec, const FitSummary& s) {
   j.Number("reduced_chi_square", s.reduced_chi_square);
   j.BeginObject("sigma").Bool("estimated", s.sigma_estimated).String("note", s.sigma_note).EndObject();
 
-  j.BeginArray("parameters");
-  for (const ParameterEstimate& p : s.parameters) {
-    j.BeginObject();
-    j.String("name", p.name).String("path", p.path);
-    if (p.paths.size() > 1) {
-      j.BeginArray("tied_paths");
-      for (const std::string& path : p.paths) j.String({}, path);
-      j.EndArray();
-    }
-    if (p.flight.empty()) j.Null("flight"); else j.String("flight", p.flight);
-    j.Number("initial", p.initial).Number("estimate", p.estimate).Number("std_error", p.std_error);
-    if (p.lower) j.Number("lower", *p.lower); else j.Null("lower");
-    if (p.upper) j.Number("upper", *p.upper); else j.Null("upper");
-    j.Bool("at_bound", p.at_bound);
-    j.EndObject();
-  }
-  j.EndArray();
-
-  j.BeginObject("covariance");
-  j.Bool("available", s.covariance_available);
-  j.String("message", s.covariance_message);
-  j.Number("condition_number", s.condition_number);
-  j.BeginArray("unidentifiable_parameters");
-  for (const std::string& name : s.unidentifiable) j.String({}, name);
-  j.EndArray();
-  j.EndObject();
-
-  j.BeginArray("correlation");
-  if (s.covariance_available) {
-    for (Eigen::Index r = 0; r < s.correlation.rows(); ++r) {
-      j.BeginArray();
-      for (Eigen::Index c = 0; c < s.correlation.cols(); ++c) j.Number(s.correlation(r, c));
-      j.EndArray();
-    }
-  }
-  j.EndArray();
-
-  j.BeginArray("residual_statistics");
-  for (const ObservableStatistics& st : s.statistics) {
-    j.BeginObject();
-    j.String("flight", st.flight).String("column", st.column).Integer("count", st.count);
-    j.String("sigma_source", st.sigma_estimated ? "estimated" : "given").Number("sigma", st.sigma);
-    j.Number("rms", st.rms).Number("max_abs", st.max_abs);
-    j.Number("rms_normalized", st.rms_normalized).Number("max_abs_normalized", st.max_abs_normalized);
-    j.EndObject();
-  }
-  j.EndArray();
+  WriteParameters(s, j);
+  WriteCovariance(s, j);
+  WriteStatistics(s, j);
 
   j.BeginArray("flights");
   for (const FitFlight& f : spec.flights) {

@@ -10,6 +10,8 @@
 
 namespace sixdof::deck {
 
+/// The report's symbol of NOL coefficient c (nol_aero.h order): "C_x", ..., "C_mdeltaA".
+const char* CoefficientSymbol(int coefficient);
 /// The report's meaning of Y(i) / KY(i), for messages and the listing ("m (slug)", "J").
 std::string YName(int i);
 std::string KyName(int i);
