@@ -207,6 +207,16 @@ Evaluation DesignProblem::ComputeAd(const std::vector<double>& x) {
   return FromPoint(x, evaluator_.Evaluate(x, true));
 }
 
+std::vector<Evaluation> DesignProblem::Perturbed(const std::vector<double>& x, std::size_t i,
+                                                 const std::vector<double>& offsets) {
+  std::vector<std::vector<double>> points(offsets.size(), x);
+  for (std::size_t k = 0; k < offsets.size(); ++k) points[k][i] += offsets[k];
+  const std::vector<PointResult> results = evaluator_.EvaluateBatch(points, false, *executor_);
+  std::vector<Evaluation> evaluations;
+  for (std::size_t k = 0; k < offsets.size(); ++k) evaluations.push_back(FromPoint(points[k], results[k]));
+  return evaluations;
+}
+
 void DesignProblem::AddFiniteDifferences(const std::vector<double>& x, double step, Evaluation* e,
                                          bool fourth_order) {
   const std::size_t n = x.size();
@@ -215,15 +225,14 @@ void DesignProblem::AddFiniteDifferences(const std::vector<double>& x, double st
   e->constraint_gradients.assign(m, std::vector<double>(n, 0.0));
   for (std::size_t i = 0; i < n; ++i) {
     const double h = step * spec_.variables[i].scale;
-    const auto at = [&](double offset) {
-      std::vector<double> xs = x;
-      xs[i] += offset;
-      return ComputeDouble(xs);
-    };
-    const Evaluation ep = at(h), em = at(-h);
+    const std::vector<Evaluation> near = Perturbed(x, i, {h, -h});
+    const Evaluation& ep = near[0];
+    const Evaluation& em = near[1];
     if (fourth_order && ep.ok && em.ok) {
       // (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h: central, error O(h^4).
-      const Evaluation ep2 = at(2.0 * h), em2 = at(-2.0 * h);
+      const std::vector<Evaluation> far = Perturbed(x, i, {2.0 * h, -2.0 * h});
+      const Evaluation& ep2 = far[0];
+      const Evaluation& em2 = far[1];
       if (ep2.ok && em2.ok) {
         const auto d = [&](double a2, double a1, double b1, double b2) {
           return (a2 - 8.0 * a1 + 8.0 * b1 - b2) / (12.0 * h);

@@ -16,6 +16,7 @@
 
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,9 @@ class DesignProblem {
   long failures() const { return failures_; }
   /// Messages of the first failed evaluations (at most 20).
   const std::vector<std::string>& failure_messages() const { return failure_messages_; }
+  /// Where the finite-difference evaluations of one variable run (default: serially); the
+  /// results are reduced in the same order whatever the executor.
+  void set_executor(std::shared_ptr<const Executor> executor) { executor_ = std::move(executor); }
   /// Called with a one-line message for every failed evaluation.
   void set_failure_log(std::function<void(const std::string&)> log) { failure_log_ = std::move(log); }
 
@@ -101,6 +105,9 @@ class DesignProblem {
   /// The evaluation of a study point: metrics assembled, gradients combined, failures recorded.
   Evaluation FromPoint(const std::vector<double>& x, const PointResult& point);
   void CheckTrimAngle(const std::vector<double>& x0, std::vector<InputIssue>* issues) const;
+  /// x with x_i + each offset, evaluated (values only) as one batch on the executor.
+  std::vector<Evaluation> Perturbed(const std::vector<double>& x, std::size_t i,
+                                    const std::vector<double>& offsets);
   /// Central differences, h_i = step * scale_i: (f(h) - f(-h)) / 2h, or with fourth_order
   /// the five-point stencil (error O(h^4)); one-sided where a side fails.
   void AddFiniteDifferences(const std::vector<double>& x, double step, Evaluation* e,
@@ -111,6 +118,7 @@ class DesignProblem {
 
   OptimizationSpec spec_;
   Evaluator evaluator_;
+  std::shared_ptr<const Executor> executor_ = std::make_shared<SerialExecutor>();
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   long failures_ = 0;
   std::vector<std::string> failure_messages_;
