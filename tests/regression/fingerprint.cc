@@ -57,7 +57,10 @@ Content Read(const fs::path& file) {
   c.hash = 1469598103934665603ULL;
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
-    if (line.find("\"wall_time_s\"") != std::string::npos) continue;
+    if (line.find("\"wall_time_s\"") != std::string::npos ||
+        line.find("\"version\":") != std::string::npos) {
+      continue;
+    }
     for (unsigned char ch : line + "\n") {
       c.hash ^= ch;
       c.hash *= 1099511628211ULL;
