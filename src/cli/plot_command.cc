@@ -28,19 +28,8 @@ std::string ReadText(const fs::path& path) {
 
 /// The 1-based columns of trajectory.csv that the plots use, from its header line.
 TrajectoryColumns ReadTrajectoryColumns(const fs::path& path) {
-  std::string header;
-  {
-    std::ifstream in(path);
-    if (!in || !std::getline(in, header))
-      throw InputError(InputIssue{path.string(), "", 1, "",
-                                  "a trajectory.csv written by sixdof run (empty or unreadable)"});
-  }
-  std::vector<std::string> names;
-  std::stringstream cells(header);
-  for (std::string cell; std::getline(cells, cell, ',');) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    names.push_back(cell);
-  }
+  const std::vector<std::string> names =
+      ReadCsvHeader(path, "a trajectory.csv written by sixdof run (empty or unreadable)");
   TrajectoryColumns columns;
   std::vector<InputIssue> issues;
   const auto find = [&](const char* name, int* column) {

@@ -35,18 +35,7 @@ bool IsOutputColumn(const std::string& name) {
 
 
 std::vector<std::string> SplitHeader(const fs::path& file) {
-  std::ifstream in(file);
-  std::string header;
-  if (!in || !std::getline(in, header)) {
-    throw InputError(InputIssue{file.string(), "", 1, "", "a CSV file written by sixdof fit"});
-  }
-  std::vector<std::string> names;
-  std::stringstream cells(header);
-  for (std::string cell; std::getline(cells, cell, ',');) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    names.push_back(cell);
-  }
-  return names;
+  return ReadCsvHeader(file, "a CSV file written by sixdof fit");
 }
 
 /// Flights and their observed columns, in the order of residuals.csv.

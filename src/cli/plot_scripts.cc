@@ -1,8 +1,10 @@
 #include "cli/plot_scripts.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
 
 namespace sixdof::cli {
@@ -216,6 +218,19 @@ PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) 
 }
 
 }  // namespace
+
+std::vector<std::string> ReadCsvHeader(const std::filesystem::path& file, const std::string& expected) {
+  std::ifstream in(file);
+  std::string header;
+  if (!in || !std::getline(in, header)) throw InputError(InputIssue{file.string(), "", 1, "", expected});
+  std::vector<std::string> names;
+  std::stringstream cells(header);
+  for (std::string cell; std::getline(cells, cell, ',');) {
+    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
+    names.push_back(cell);
+  }
+  return names;
+}
 
 std::vector<PlotScript> MakePlotScripts(const PlotInput& input, const std::filesystem::path& out_dir) {
   std::vector<PlotScript> scripts;

@@ -43,6 +43,10 @@ struct PlotScript {
   std::vector<std::string> args;
 };
 
+/// The column names of a CSV file's header line (trailing blanks and CR dropped); InputError
+/// naming the file, with `expected` (what the file should be), when it has no header.
+std::vector<std::string> ReadCsvHeader(const std::filesystem::path& file, const std::string& expected);
+
 /// The scripts for the available data, writing into `out_dir` (absolute). Arguments: ARG1 the
 /// trajectory.csv, ARG2 the resonance.csv ("" without), ARG3 the output stem, ARG4 the title.
 std::vector<PlotScript> MakePlotScripts(const PlotInput& input, const std::filesystem::path& out_dir);
