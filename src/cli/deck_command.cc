@@ -49,6 +49,7 @@ int RunDeckCommand(const DeckOptions& options) {
     run_options.every_steps = DeckSampleStride(run);  // listing.txt's steps
     scenarios.push_back(PrepareRun(run.spec, run_options));
   }
+  files.Lock();
   std::vector<RunResult> results;
   for (std::size_t i = 0; i < deck.runs.size(); ++i) {
     results.push_back(RunScenario(std::move(scenarios[i])));

@@ -71,9 +71,10 @@ int RunFitCommand(const FitCommandOptions& options) {
   FitSpec spec = LoadFitFile(options.fit_file);
   ApplyOverrides(options, &spec);
   if (!options.quiet) spec.options.log = [](const std::string& line) { std::cerr << line << "\n"; };
-  const FitSummary summary = Fit(spec);
   const fs::path out = options.out_dir.empty() ? fs::path("results") / spec.name : fs::path(options.out_dir);
   OutputSet files(out);
+  files.Lock();
+  const FitSummary summary = Fit(spec);
   AddFitFiles(spec, summary, &files);
   files.Commit();
   if (!options.quiet) PrintSummary(spec, summary, out);

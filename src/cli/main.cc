@@ -13,6 +13,7 @@
 #include "cli/plot_command.h"
 #include "cli/run_command.h"
 #include "sixdof/core/error.h"
+#include "sixdof/core/output_set.h"
 
 int main(int argc, char** argv) {
   using namespace sixdof::cli;
@@ -50,6 +51,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("measure")) return RunMeasureCommand(measure_options);
   } catch (const sixdof::InputError& e) {
     std::cerr << "sixdof: input error:\n" << e.what() << "\n";
+    return kExitInputError;
+  } catch (const sixdof::OutputFolderError& e) {
+    std::cerr << "sixdof: output folder: " << e.what() << "\n";
     return kExitInputError;
   } catch (const std::exception& e) {
     std::cerr << "sixdof: error: " << e.what() << "\n";

@@ -71,7 +71,7 @@ int RunMeasureCommand(const MeasureOptions& options) {
       "columns " + columns + "; sigma " + sigmas + "; every " + every + " s"};
   const std::filesystem::path out(options.out_file);
   const std::filesystem::path dir = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
-  OutputSet files(dir);
+  OutputSet files(dir, OutputSet::Ownership::kFiles);
   files.Add(out.filename(), FormatMeasurementsCsv(m, comment));
   files.Commit();
   if (!options.quiet) {

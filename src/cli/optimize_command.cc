@@ -142,15 +142,15 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   if (!options.quiet) {
     problem.set_failure_log([](const std::string& m) { std::cerr << "optimize: " << m << "\n"; });
   }
+  const std::filesystem::path out = options.out_dir.empty() ? DefaultOut(options.file)
+                                                            : std::filesystem::path(options.out_dir);
+  OutputSet files(out);
+  files.Lock();
   OptimizeCallbacks callbacks;
   if (!options.quiet) {
     callbacks.on_iteration = [&](const IterationRecord& r) { std::cerr << ProgressLine(problem, r) << "\n"; };
   }
   const OptimizationResult result = Optimize(problem, callbacks);
-
-  const std::filesystem::path out = options.out_dir.empty() ? DefaultOut(options.file)
-                                                            : std::filesystem::path(options.out_dir);
-  OutputSet files(out);
   const OptimizationReport report = AddOptimizationFiles(problem, result, &files);
   files.Commit();
   const FlightReport& before = report.before;

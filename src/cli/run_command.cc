@@ -59,15 +59,16 @@ void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
 int RunRunCommand(const RunCommandOptions& options) {
   ProblemSpec spec = LoadProblem(options.problem_file, options.set_overrides);
   ValidateProblem(spec);
-  sixdof::RunOptions run_options;
-  run_options.resonance = options.resonance || spec.analysis.resonance;
-  const RunResult run = RunProblem(spec, run_options);
-
   const std::filesystem::path out =
       options.out_dir.empty()
           ? std::filesystem::path("results") / std::filesystem::path(options.problem_file).stem()
           : std::filesystem::path(options.out_dir);
+  sixdof::RunOptions run_options;
+  run_options.resonance = options.resonance || spec.analysis.resonance;
+  Scenario<double> scenario = PrepareRun(spec, run_options);
   OutputSet files(out);
+  files.Lock();
+  const RunResult run = RunScenario(std::move(scenario), run_options);
   AddRunFiles(spec, run, &files);
   files.Commit();
 
