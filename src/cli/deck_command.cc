@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "sixdof/legacy/deck_outputs.h"
 #include "sixdof/legacy/legacy_deck.h"
 #include "sixdof/legacy/legacy_listing.h"
@@ -19,7 +20,8 @@ void SetUpDeckCommand(CLI::App& app, DeckOptions& options) {
               "summary.json and problem.resolved.toml; or, with --to-toml, the equivalent "
               "problem files run_<n>.toml.");
   deck->add_option("deck", options.deck_file, "Card deck (text, one card per line)")->required();
-  deck->add_option("--out", options.out_dir, "Output folder (default: results/<deck file stem>/)");
+  deck->add_option("--out", options.out_dir, "Output folder (default: results/<deck file stem>/)")
+      ->check(NonEmpty());
   deck->add_option("--tape", options.tape_file,
                    "The special tape for an ITAB = 1 deck without its own TAPER job: a TAPER job "
                    "(MEMTAB tables, a blank card, the termination card)");
@@ -52,9 +54,17 @@ int RunDeckCommand(const DeckOptions& options) {
   files.Lock();
   std::vector<RunResult> results;
   for (std::size_t i = 0; i < deck.runs.size(); ++i) {
+    if (InterruptRequested()) {
+      std::cerr << "sixdof deck: interrupted (signal " << InterruptSignal() << "); nothing written\n";
+      return ExitInterrupted();
+    }
     results.push_back(RunScenario(std::move(scenarios[i])));
     const RunResult& r = results.back();
     AddDeckRunFiles(deck, deck.runs[i], r.scenario, r.result, r.wall_time_s, &files);
+  }
+  if (InterruptRequested()) {
+    std::cerr << "sixdof deck: interrupted (signal " << InterruptSignal() << "); nothing written\n";
+    return ExitInterrupted();
   }
   files.Commit();
   int exit_code = kExitOk;

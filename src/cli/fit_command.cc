@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/identification/fit.h"
 #include "sixdof/identification/write_fit.h"
@@ -57,10 +58,13 @@ void SetUpFitCommand(CLI::App& app, FitCommandOptions& options) {
   cmd->add_option("fit_file", options.fit_file, "Fit file (TOML)")->required();
   cmd->add_option("--out", options.out_dir,
                   "Output folder (default: results/<fit name>/, the fit name defaulting to the "
-                  "folder of a file named fit.toml)");
+                  "folder of a file named fit.toml)")
+      ->check(NonEmpty());
   cmd->add_option("--solver", options.solver, "levenberg_marquardt (default) or dogleg");
-  cmd->add_option("--max-iterations", options.max_iterations, "Override [fit] max_iterations");
-  cmd->add_option("--threads", options.threads, "Ceres threads (default 1: reproducible bits)");
+  cmd->add_option("--max-iterations", options.max_iterations, "Override [fit] max_iterations")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", options.threads, "Ceres threads (default 1: reproducible bits)")
+      ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
 }
 
@@ -80,8 +84,13 @@ int RunFitCommand(const FitCommandOptions& options) {
   if (!options.quiet) PrintSummary(spec, summary, out);
   if (!summary.converged) {
     std::cerr << "sixdof fit: not converged: " << summary.termination << ": " << summary.message << "\n";
+    if (summary.failed_evaluations > 0) {
+      std::cerr << "sixdof fit: " << summary.failed_evaluations << " evaluations failed; the first: "
+                << summary.first_failure << "\n";
+    }
   }
   if (!summary.covariance_available) std::cerr << "sixdof fit: " << summary.covariance_message << "\n";
+  if (summary.termination == "INTERRUPTED") return ExitInterrupted();
   return summary.converged && summary.covariance_available ? kExitOk : kExitNumericalFailure;
 }
 

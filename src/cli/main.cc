@@ -1,7 +1,10 @@
 // The sixdof command: wires the subcommands, maps errors to exit codes (cli/exit_codes.h).
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +16,8 @@
 #include "cli/plot_command.h"
 #include "cli/run_command.h"
 #include "sixdof/core/error.h"
+#include "sixdof/core/interrupt.h"
+#include "sixdof/problem/problem_schema.h"
 #include "sixdof/core/output_set.h"
 
 int main(int argc, char** argv) {
@@ -36,12 +41,26 @@ int main(int argc, char** argv) {
   MeasureOptions measure_options;
   SetUpMeasureCommand(app, measure_options);
 
+  // An unknown subcommand is named, with the nearest one (CLI11 would say "A subcommand is
+  // required" for `sixdof simulate`).
+  std::vector<std::string_view> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (argc >= 2 && argv[1][0] != '-' &&
+      std::find(names.begin(), names.end(), std::string_view(argv[1])) == names.end()) {
+    std::string known;
+    for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
+    std::cerr << "sixdof: unknown subcommand '" << argv[1] << "': expected one of " << known;
+    if (const auto near = sixdof::NearestName(argv[1], names)) std::cerr << "; did you mean " << *near << "?";
+    std::cerr << "\n(sixdof --help lists them)\n";
+    return kExitInputError;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitInputError;
   }
+  sixdof::InstallInterruptHandlers();
   try {
     if (app.got_subcommand("run")) return RunRunCommand(run_options);
     if (app.got_subcommand("deck")) return RunDeckCommand(deck_options);

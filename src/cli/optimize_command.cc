@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
@@ -107,7 +108,8 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
       ->required();
   cmd->add_option("--out", options.out_dir,
                   "Output folder (default: results/<name>/, <name> the optimization file's stem, "
-                  "or its folder for optimize.toml)");
+                  "or its folder for optimize.toml)")
+      ->check(NonEmpty());
   cmd->add_option("--algorithm", options.algorithm,
                   "Solver: ipopt, LD_SLSQP, LD_MMA, LN_COBYLA, LN_BOBYQA, GN_DIRECT_L, GN_ISRES "
                   "(default: the file's [solver] algorithm)");
@@ -120,10 +122,13 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
                 "constraint per variable at the initial point, then stop");
   cmd->add_option("--fd-step", options.fd_step,
                   "Step of --check-gradient's central differences, relative to each variable's "
-                  "scale (default: 1e-2 ... 1e-7, the larger step of the most consistent pair)");
-  cmd->add_option("--multistart", options.multistart, "Number of starts (seeded random points)");
-  cmd->add_option("--seed", options.seed, "Seed of the multistart draws");
-  cmd->add_option("--max-iterations", options.max_iterations, "Iteration limit");
+                  "scale (default: 1e-2 ... 1e-7, the larger step of the most consistent pair)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--multistart", options.multistart, "Number of starts (seeded random points)")
+      ->check(CLI::Range(1, 1'000'000));
+  cmd->add_option("--seed", options.seed, "Seed of the multistart draws")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-iterations", options.max_iterations, "Iteration limit")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--set", options.set_overrides,
                   "Override a scalar of the base problem by its dotted path (repeatable)")
       ->take_last()
@@ -192,6 +197,7 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
               << "/{optimization.json,optimization.csv,optimum.toml,trajectory.csv,summary.json}\n"
               << "  plots:   " << (out / "plots").string() << "/{total_aoa.svg,convergence.svg}\n";
   }
+  if (result.status == OptimizationStatus::kInterrupted) return ExitInterrupted();
   return result.status == OptimizationStatus::kConverged ? kExitOk : kExitNumericalFailure;
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "cli/gnuplot_runner.h"
 #include "cli/plot_fit.h"
 #include "cli/plot_scripts.h"
@@ -97,7 +98,8 @@ void SetUpPlotCommand(CLI::App& app, PlotOptions& options) {
   plot->add_option("result_dir", options.result_dir,
                    "Result folder holding trajectory.csv (and resonance.csv from run --resonance)")
       ->required();
-  plot->add_option("--out", options.out_dir, "Folder for the figures (default: RESULT_DIR/plots)");
+  plot->add_option("--out", options.out_dir, "Folder for the figures (default: RESULT_DIR/plots)")
+      ->check(NonEmpty());
   plot->add_option("--gnuplot", options.gnuplot, "gnuplot program to run (default: gnuplot)");
   plot->add_flag("--quiet", options.quiet, "Print nothing but errors");
 }

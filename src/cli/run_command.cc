@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/validate_problem.h"
 #include "sixdof/study/run_problem.h"
@@ -44,7 +45,8 @@ void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
              "summary.json and problem.resolved.toml.");
   run->add_option("problem", options.problem_file, "Problem file (TOML)")->required();
   run->add_option("--out", options.out_dir,
-                  "Output folder (default: results/<problem file stem>/)");
+                  "Output folder (default: results/<problem file stem>/)")
+      ->check(NonEmpty());
   run->add_option("--set", options.set_overrides,
                   "Override a problem scalar by its dotted TOML path, e.g. "
                   "--set initial.velocity_east_mps=300 (repeatable)")
@@ -69,6 +71,10 @@ int RunRunCommand(const RunCommandOptions& options) {
   OutputSet files(out);
   files.Lock();
   const RunResult run = RunScenario(std::move(scenario), run_options);
+  if (InterruptRequested()) {
+    std::cerr << "sixdof run: interrupted (signal " << InterruptSignal() << "); nothing written\n";
+    return ExitInterrupted();
+  }
   AddRunFiles(spec, run, &files);
   files.Commit();
 

@@ -11,6 +11,7 @@
 #include <ceres/ceres.h>
 
 #include "sixdof/core/format_number.h"
+#include "sixdof/core/interrupt.h"
 #include "sixdof/core/scalar.h"
 #include "sixdof/identification/observation_model.h"
 #include "sixdof/problem/problem_schema.h"
@@ -51,6 +52,14 @@ class ProgressCallback : public ceres::IterationCallback {
  private:
   const std::function<void(const std::string&)>& log_;
   const int* solve_;
+};
+
+/// Ends the solve at the current iterate when SIGINT/SIGTERM arrived (core/interrupt.h).
+class InterruptCallback : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return InterruptRequested() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
 };
 
 ceres::Solver::Options SolverOptions(const FitOptions& o) {
@@ -118,6 +127,7 @@ class FitRun {
     Collect(ceres_summary);
     summary_.simulations = log_.simulations();
     summary_.failed_evaluations = log_.failures();
+    summary_.first_failure = log_.first_failure();
     summary_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return std::move(summary_);
   }
@@ -193,13 +203,18 @@ class FitRun {
     int solve = 0;
     ProgressCallback progress(options.log, &solve);
     if (options.log) solver_options.callbacks.push_back(&progress);
+    InterruptCallback interrupt;
+    solver_options.callbacks.push_back(&interrupt);
     const int max_solves = any_unknown_sigma_ ? std::max(1, options.sigma_iterations) : 1;
     ceres::Solver::Summary ceres_summary;
     for (solve = 1; solve <= max_solves; ++solve) {
       ceres::Solve(solver_options, &problem_, &ceres_summary);
       if (solve == 1) summary_.initial_cost = ceres_summary.initial_cost;
       summary_.solves = solve;
-      if (!any_unknown_sigma_ || ceres_summary.termination_type == ceres::FAILURE) break;
+      if (!any_unknown_sigma_ || ceres_summary.termination_type == ceres::FAILURE ||
+          InterruptRequested()) {
+        break;
+      }
       const double change = internal::UpdateEstimatedSigmas(evaluators_, blocks_, &observations_,
                                                             summary_.observations, summary_.parameter_count);
       if (change < 0.0) {
@@ -221,6 +236,12 @@ class FitRun {
     summary_.termination = ceres::TerminationTypeToString(ceres_summary.termination_type);
     summary_.message = ceres_summary.message + sigma_status_;
     summary_.converged = ceres_summary.termination_type == ceres::CONVERGENCE;
+    if (InterruptRequested()) {
+      summary_.termination = "INTERRUPTED";
+      summary_.message = "interrupted by signal " + std::to_string(InterruptSignal()) +
+                         ": the estimates are the last iterate (" + summary_.message + ")";
+      summary_.converged = false;
+    }
     summary_.iterations = std::max(0, static_cast<int>(ceres_summary.iterations.size()) - 1);
     summary_.final_cost = ceres_summary.final_cost;
     for (std::size_t i = 0; i < blocks_.size(); ++i) {

@@ -113,12 +113,23 @@ T NormalizedResidual(const T& model, const Observation& obs, bool angle, RobustL
 void EvaluationLog::Failure(const std::string& flight, const std::string& message) noexcept {
   std::lock_guard<std::mutex> lock(mutex_);
   ++failures_;
+  if (failures_ == 1) {
+    try {
+      first_failure_ = "flight " + flight + ": " + message;
+    } catch (...) {
+    }
+  }
   if (!log_ || failures_ > kLoggedFailures) return;
   try {  // called from inside the Ceres functor: nothing may escape
     log_("warning: flight " + flight + ": evaluation failed (the step is rejected): " + message);
     if (failures_ == kLoggedFailures) log_("warning: further failed evaluations are counted, not shown");
   } catch (...) {
   }
+}
+
+std::string EvaluationLog::first_failure() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return first_failure_;
 }
 
 long EvaluationLog::failures() const {

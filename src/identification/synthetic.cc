@@ -82,6 +82,17 @@ MeasurementSet SampleMeasurements(const ProblemSpec& spec, const SyntheticOption
         "a time within the flight, " + FormatNumber(t0) + " to " + FormatNumber(t1) + " s");
   Check(end >= start && end <= t1, &issues, "--end", FormatNumber(end),
         "a time from --start (" + FormatNumber(start) + ") to the final time " + FormatNumber(t1) + " s");
+  for (std::size_t c = 0; c < n && c < o.every_s.size(); ++c) {
+    const double every = PerColumn(o.every_s, c);
+    if (!(every > 0.0) || !(end >= start)) continue;
+    // Also catches a spacing below the resolution of the times (start + k every == start).
+    const double count = std::floor((end - start) / every) + 1.0;
+    Check(count <= static_cast<double>(o.max_samples) && start + every > start, &issues, "--every",
+          FormatNumber(every),
+          "a sample spacing giving at most " + std::to_string(o.max_samples) + " samples from " +
+              FormatNumber(start) + " to " + FormatNumber(end) + " s (this one gives " +
+              FormatNumber(count) + "; --max-samples raises the limit)");
+  }
   if (!issues.empty()) throw InputError(std::move(issues));
 
   // Sample times per column, merged into rows.

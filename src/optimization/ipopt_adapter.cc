@@ -15,6 +15,7 @@
 #include "sixdof/core/error.h"
 #include "sixdof/problem/problem_schema.h"
 #include "optimization/solver_adapters.h"
+#include "sixdof/core/interrupt.h"
 
 namespace sixdof {
 namespace {
@@ -115,6 +116,7 @@ class DesignTnlp : public Ipopt::TNLP {
                              Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData* ip_data,
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override {
     iterations_ = iter;
+    if (InterruptRequested()) return false;  // USER_REQUESTED_STOP: the current iterate
     if (mode != Ipopt::RegularMode || ip_cq == nullptr || ip_data == nullptr) return true;
     auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(ip_cq->GetIpoptNLP()));
     auto* adapter = orig != nullptr ? dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp())) : nullptr;
@@ -221,7 +223,7 @@ OptimizationStatus MapStatus(Ipopt::SolverReturn s, std::string* message) {
                  "which bound_push moves to >= 1 % of the range inside the bounds, or in a derivative)";
       return OptimizationStatus::kSimulationFailed;
     case Ipopt::ERROR_IN_STEP_COMPUTATION: *message = "Ipopt: error in step computation"; return OptimizationStatus::kSolverError;
-    case Ipopt::USER_REQUESTED_STOP: *message = "Ipopt: stopped by request"; return OptimizationStatus::kSolverError;
+    case Ipopt::USER_REQUESTED_STOP: *message = "Ipopt: stopped by SIGINT/SIGTERM"; return OptimizationStatus::kInterrupted;
     default: *message = "Ipopt: internal error (status " + std::to_string(static_cast<int>(s)) + ")"; return OptimizationStatus::kSolverError;
   }
 }

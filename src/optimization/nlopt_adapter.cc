@@ -10,6 +10,7 @@
 #include "sixdof/core/error.h"
 #include "sixdof/problem/problem_schema.h"
 #include "optimization/solver_adapters.h"
+#include "sixdof/core/interrupt.h"
 
 namespace sixdof {
 namespace {
@@ -39,6 +40,7 @@ struct Context {
   const RecordIteration* record = nullptr;
   int evaluations = 0;
   bool failed = false;
+  bool interrupted = false;  ///< SIGINT/SIGTERM: stopped at the best point so far
   std::string failure;
   // Best point evaluated (feasible first), for a forced stop.
   std::vector<double> best_x;
@@ -52,6 +54,10 @@ struct Context {
   }
   /// The evaluation at z, or a forced stop for gradient-based algorithms when it fails.
   Evaluation At(const double* z, bool gradient) {
+    if (InterruptRequested()) {
+      interrupted = true;
+      throw nlopt::forced_stop();
+    }
     const std::vector<double> x = X(z);
     Evaluation e = problem->Evaluate(x, gradient);
     if (!e.ok && gradient_based) {
@@ -229,8 +235,9 @@ StartResult RunNlopt(DesignProblem& problem, const std::string& algorithm,
     out.status = MapResult(r, IsGlobalAlgorithm(algorithm), budget, &out.message);
     out.x = c.X(z.data());
   } catch (const nlopt::forced_stop&) {
-    out.status = OptimizationStatus::kSimulationFailed;
-    out.message = "NLopt stopped (forced_stop): an evaluation failed: " + c.failure;
+    out.status = c.interrupted ? OptimizationStatus::kInterrupted : OptimizationStatus::kSimulationFailed;
+    out.message = c.interrupted ? "NLopt stopped by SIGINT/SIGTERM"
+                                : "NLopt stopped (forced_stop): an evaluation failed: " + c.failure;
     out.x = c.best_x.empty() ? x0 : c.best_x;
   } catch (const nlopt::roundoff_limited&) {
     out.status = OptimizationStatus::kConverged;

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "sixdof/core/format_number.h"
+#include "sixdof/core/interrupt.h"
 #include "optimization/solver_adapters.h"
 
 namespace sixdof {
@@ -33,6 +34,11 @@ StartResult RunAlgorithm(DesignProblem& problem, const std::string& algorithm,
 /// constraints, or an unbounded variable that ran away.
 void CheckOutcome(const DesignProblem& problem, StartResult* r) {
   if (r->status == OptimizationStatus::kSimulationFailed) return;
+  if (InterruptRequested()) {
+    r->status = OptimizationStatus::kInterrupted;
+    r->message += "; interrupted (signal " + std::to_string(InterruptSignal()) + "): the best point so far";
+    return;
+  }
   if (!r->at_x.ok) {
     r->status = OptimizationStatus::kSimulationFailed;
     r->message += "; the evaluation at the final point failed: " + r->at_x.message;
@@ -71,6 +77,7 @@ const char* ToString(OptimizationStatus status) {
     case OptimizationStatus::kUnbounded: return "unbounded";
     case OptimizationStatus::kSimulationFailed: return "simulation_failed";
     case OptimizationStatus::kSolverError: return "solver_error";
+    case OptimizationStatus::kInterrupted: return "interrupted";
   }
   return "?";
 }
@@ -130,7 +137,7 @@ OptimizationResult Optimize(DesignProblem& problem, const OptimizeCallbacks& cal
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const int start = static_cast<int>(k);
     StartResult run = RunAlgorithm(problem, s.algorithm, starts[k], start, record);
-    if (!s.polish.empty() && run.at_x.ok) {
+    if (!s.polish.empty() && run.at_x.ok && !InterruptRequested()) {
       StartResult polished = RunAlgorithm(problem, s.polish, run.x, start, record);
       polished.x0 = starts[k];
       polished.solver = run.solver + ", polished by " + polished.solver;
@@ -141,6 +148,7 @@ OptimizationResult Optimize(DesignProblem& problem, const OptimizeCallbacks& cal
     CheckOutcome(problem, &run);
     result.iterations += run.iterations;
     result.starts.push_back(run);
+    if (InterruptRequested()) break;  // no further starts
   }
   std::size_t best = 0;
   for (std::size_t k = 1; k < result.starts.size(); ++k) {
@@ -148,7 +156,7 @@ OptimizationResult Optimize(DesignProblem& problem, const OptimizeCallbacks& cal
   }
   const StartResult& b = result.starts[best];
   result.best_start = static_cast<int>(best);
-  result.status = b.status;
+  result.status = InterruptRequested() ? OptimizationStatus::kInterrupted : b.status;
   result.message = b.message;
   if (result.starts.size() > 1) {
     result.message += " (best of " + std::to_string(result.starts.size()) + " starts: start " +

@@ -63,7 +63,8 @@ struct ObservationResidual {
 };
 
 struct FitSummary {
-  std::string termination;  ///< Ceres TerminationType: CONVERGENCE, NO_CONVERGENCE, FAILURE, ...
+  std::string termination;  ///< Ceres TerminationType: CONVERGENCE, NO_CONVERGENCE, FAILURE, ...;
+                            ///< INTERRUPTED after SIGINT/SIGTERM (the last iterate)
   std::string message;      ///< Ceres' message
   bool converged = false;   ///< termination == CONVERGENCE
   int iterations = 0;       ///< of the last solve
@@ -89,6 +90,7 @@ struct FitSummary {
   std::vector<ProblemSpec> fitted_problems;  ///< per flight, the estimates written in
   long simulations = 0;
   long failed_evaluations = 0;
+  std::string first_failure;  ///< message of the first failed evaluation ("" if none)
   double wall_time_s = 0.0;
 };
 

@@ -73,6 +73,8 @@ class EvaluationLog {
   explicit EvaluationLog(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
   void Failure(const std::string& flight, const std::string& message) noexcept;
   long failures() const;
+  /// The message of the first failed evaluation ("" if none), for a summary under --quiet.
+  std::string first_failure() const;
   void CountSimulation() { simulations_.fetch_add(1, std::memory_order_relaxed); }
   long simulations() const { return simulations_.load(); }
 
@@ -80,6 +82,7 @@ class EvaluationLog {
   mutable std::mutex mutex_;
   std::function<void(const std::string&)> log_;
   long failures_ = 0;
+  std::string first_failure_;
   std::atomic<long> simulations_{0};
 };
 

@@ -40,6 +40,7 @@ enum class OptimizationStatus {
   kUnbounded,        ///< the objective decreases without bound (iterates diverge)
   kSimulationFailed, ///< an evaluation failed where the solver cannot recover
   kSolverError,      ///< the solver stopped for another reason (see message)
+  kInterrupted,      ///< SIGINT/SIGTERM (core/interrupt.h): the best point so far
 };
 
 const char* ToString(OptimizationStatus status);
