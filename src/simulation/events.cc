@@ -10,26 +10,26 @@ std::vector<TerminalEvent> MakeTerminalEvents(const TerminationOptions& terminat
                                               const AtmosphereModel& atmosphere) {
   std::vector<TerminalEvent> events;
   if (termination.altitude_m) {
-    events.push_back({EventQuantity::kAltitude, *termination.altitude_m, true,
+    events.push_back({{EventQuantity::kAltitude, *termination.altitude_m, true},
                       SimulationStatus::kCompleted, TerminationReason::kAltitude});
   }
   if (termination.total_aoa_rad) {
-    events.push_back({EventQuantity::kTotalAoa, *termination.total_aoa_rad, false,
+    events.push_back({{EventQuantity::kTotalAoa, *termination.total_aoa_rad, false},
                       SimulationStatus::kCompleted, TerminationReason::kTotalAngleOfAttack});
   }
   if (std::isfinite(atmosphere.MinAltitudeM())) {
-    events.push_back({EventQuantity::kAltitude, atmosphere.MinAltitudeM(), true,
+    events.push_back({{EventQuantity::kAltitude, atmosphere.MinAltitudeM(), true},
                       SimulationStatus::kOutsideAtmosphereModel, TerminationReason::kNone});
   }
   if (std::isfinite(atmosphere.MaxAltitudeM())) {
-    events.push_back({EventQuantity::kAltitude, atmosphere.MaxAltitudeM(), false,
+    events.push_back({{EventQuantity::kAltitude, atmosphere.MaxAltitudeM(), false},
                       SimulationStatus::kOutsideAtmosphereModel, TerminationReason::kNone});
   }
   return events;
 }
 
 template <typename T>
-T EvaluateEvent(const TerminalEvent& event, const Model<T>& model, double t,
+T EvaluateEvent(const EventFunction& event, const Model<T>& model, double t,
                 const StateVector<T>& y) {
   T quantity;
   if (event.quantity == EventQuantity::kAltitude) {
@@ -42,9 +42,9 @@ T EvaluateEvent(const TerminalEvent& event, const Model<T>& model, double t,
   return event.falling ? g : -g;
 }
 
-template double EvaluateEvent<double>(const TerminalEvent&, const Model<double>&, double,
+template double EvaluateEvent<double>(const EventFunction&, const Model<double>&, double,
                                       const StateVector<double>&);
-template Jet EvaluateEvent<Jet>(const TerminalEvent&, const Model<Jet>&, double,
+template Jet EvaluateEvent<Jet>(const EventFunction&, const Model<Jet>&, double,
                                 const StateVector<Jet>&);
 
 }  // namespace sixdof

@@ -1,7 +1,9 @@
 #pragma once
-// Terminal events of a simulation: the report's TERM conditions (altitude while descending,
-// total angle of attack while increasing) and the limits of the atmosphere model. Each is a
-// scalar function g(t, y) whose sign change in the given direction stops the run.
+// The scalar event functions of a simulation and the terminal events built from them: the
+// report's TERM conditions (altitude while descending, total angle of attack while
+// increasing) and the limits of the atmosphere model. A function g(t, y) is signed so that
+// its event fires when g goes from > 0 to <= 0; the same functions serve switching events
+// (simulation/event_set.h: the force-free altitude A_H, report option c).
 
 #include <vector>
 
@@ -13,10 +15,16 @@ namespace sixdof {
 
 enum class EventQuantity { kAltitude, kTotalAoa };
 
-struct TerminalEvent {
+/// g(t, y) = +-(quantity - threshold).
+struct EventFunction {
   EventQuantity quantity;
   double threshold;
-  bool falling;  ///< true: triggers when the quantity decreases through the threshold
+  bool falling;  ///< true: g = quantity - threshold (fires when the quantity decreases through it)
+};
+
+/// An event that ends the run, with the status and reason it ends it with.
+struct TerminalEvent {
+  EventFunction g;
   SimulationStatus status;
   TerminationReason reason;
 };
@@ -27,7 +35,6 @@ std::vector<TerminalEvent> MakeTerminalEvents(const TerminationOptions& terminat
 
 /// g(t, y) = quantity - threshold, signed so that the event fires when g goes from > 0 to <= 0.
 template <typename T>
-T EvaluateEvent(const TerminalEvent& event, const Model<T>& model, double t,
-                const StateVector<T>& y);
+T EvaluateEvent(const EventFunction& g, const Model<T>& model, double t, const StateVector<T>& y);
 
 }  // namespace sixdof

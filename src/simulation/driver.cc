@@ -1,0 +1,169 @@
+#include "simulation/driver.h"
+
+#include <string>
+#include <utility>
+
+#include "sixdof/core/scalar.h"
+#include "simulation/brent_termination.h"
+#include "simulation/event_set.h"
+#include "simulation/fnol3_listing_stepper.h"
+#include "simulation/observer.h"
+#include "simulation/one_step_stepper.h"
+#include "simulation/right_hand_side.h"
+#include "simulation/run_context.h"
+#include "simulation/secant_termination.h"
+#include "simulation/stepper.h"
+
+namespace sixdof {
+namespace {
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+class Driver {
+ public:
+  explicit Driver(const Scenario<T>& s)
+      : s_(s),
+        rhs_(s.model, &result_.stats.rhs_evaluations),
+        events_(s),
+        observer_(s.output, Value(s.initial_time_s), &result_.samples),
+        stepper_(s.integrator, rhs_),
+        termination_(s.integrator),
+        run_{s.model, rhs_, observer_, result_} {}
+
+  SimulationResult<T> Run();
+
+ private:
+  enum class Next { kContinue, kCut, kEnded };
+
+  /// The initial point: false when it is not finite (the run has ended).
+  bool Start();
+  /// One committed step (see driver.h).
+  Next Process(const StepView<T>& step);
+  void Fail(SimulationStatus status, const std::string& message, double t,
+            const StateVector<T>& y, double h) {
+    EndWithFailure(status, message, &result_);
+    observer_.Add(t, y, h);
+  }
+
+  SimulationResult<T> result_;  // first: the members below point into it
+  const Scenario<T>& s_;
+  RightHandSide<T> rhs_;
+  EventSet<T> events_;
+  Observer<T> observer_;
+  StepperT stepper_;
+  Termination termination_;
+  RunContext<T> run_;
+  StateVector<T> y_cut_;  ///< the state where a switching event cut the step
+};
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+bool Driver<T, StepperT, Termination>::Start() {
+  const double t0 = Value(s_.initial_time_s);
+  const StateVector<T>& y0 = s_.initial_state;
+  StateVector<T> f0 = rhs_(t0, y0);
+  if (!AllFinite(y0) || !AllFinite(f0)) {
+    Fail(SimulationStatus::kNonFiniteState, "initial state or its derivative is not finite", t0,
+         y0, 0.0);
+    return false;
+  }
+  if (events_.Start(t0, y0, &rhs_.phase)) f0 = rhs_(t0, y0);  // in the initial phase
+  stepper_.Start(t0, y0, f0, s_.termination.time_s);
+  observer_.Start(t0, y0, stepper_.h());
+  return true;
+}
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+SimulationResult<T> Driver<T, StepperT, Termination>::Run() {
+  if (!Start()) return std::move(result_);
+  const long max_steps = s_.integrator.max_steps;
+  for (;;) {
+    if (result_.stats.steps >= max_steps) {
+      Fail(SimulationStatus::kMaxSteps,
+           "step guard of " + std::to_string(max_steps) + " steps reached at t = " +
+               std::to_string(stepper_.t()) + " s",
+           stepper_.t(), stepper_.y(), stepper_.h());
+      return std::move(result_);
+    }
+    const StepKind kind = stepper_.Advance(s_.termination.time_s);
+    if (kind == StepKind::kRejected) {
+      ++result_.stats.rejected_steps;
+      continue;
+    }
+    if (kind == StepKind::kFailed) {
+      Fail(stepper_.failure().status, stepper_.failure().message, stepper_.t(), stepper_.y(),
+           stepper_.h());
+      return std::move(result_);
+    }
+    Next next = Next::kContinue;
+    for (int i = 0; i < stepper_.pieces() && next == Next::kContinue; ++i) {
+      next = Process(stepper_.piece(i));  // a cut discards the rest of FNOL-3's pair
+    }
+    if (next == Next::kEnded) return std::move(result_);
+    if (next == Next::kContinue) stepper_.Continue();
+  }
+}
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+typename Driver<T, StepperT, Termination>::Next Driver<T, StepperT, Termination>::Process(
+    const StepView<T>& step) {
+  CountStep(step.h, &result_.stats);
+  if (!AllFinite(*step.y1) || !AllFinite(*step.f1)) {
+    Fail(SimulationStatus::kNonFiniteState,
+         "state became non-finite at t = " + std::to_string(step.t1) + " s", step.t0, *step.y0,
+         step.h);
+    return Next::kEnded;
+  }
+  double t_switch = step.t1;
+  const int switching = events_.LocateSwitch(step, &t_switch);
+  const bool cut = switching >= 0;
+  if (cut) y_cut_ = step.dense->Evaluate(t_switch);
+  const double t_stop = cut ? t_switch : step.t1;
+  const StateVector<T>& y_stop = cut ? y_cut_ : *step.y1;
+
+  events_.EndStep(t_stop, y_stop);
+  const TerminalHit hit = termination_.Detect(events_, step, t_stop);
+  if (hit.index >= 0) {
+    termination_.Finish(hit, step, t_stop, y_stop, stepper_, events_, run_);
+    return Next::kEnded;
+  }
+  observer_.Emit(*step.dense, t_stop, y_stop, step.h);
+  observer_.AfterStep(result_.stats.steps, step.final, t_stop, y_stop, step.h);
+  if (cut) {
+    events_.Switch(switching, &rhs_.phase);
+    stepper_.Restart(t_stop, y_stop, rhs_(t_stop, y_stop));
+    return Next::kCut;
+  }
+  if (step.final) {
+    observer_.AtFinalTime(s_.termination.time_s, *step.y1, step.h);
+    result_.status = SimulationStatus::kCompleted;
+    result_.reason = TerminationReason::kFinalTime;
+    return Next::kEnded;
+  }
+  return Next::kContinue;
+}
+
+}  // namespace
+
+template <typename T, typename StepperT, typename Termination>
+SimulationResult<T> RunDriver(const Scenario<T>& scenario) {
+  Driver<T, StepperT, Termination> driver(scenario);
+  return driver.Run();
+}
+
+template SimulationResult<double> RunDriver<double, Dopri5Stepper<double>,
+                                            BrentTermination<double>>(const Scenario<double>&);
+template SimulationResult<Jet> RunDriver<Jet, Dopri5Stepper<Jet>, BrentTermination<Jet>>(
+    const Scenario<Jet>&);
+template SimulationResult<double> RunDriver<double, Rk4Stepper<double>,
+                                            BrentTermination<double>>(const Scenario<double>&);
+template SimulationResult<Jet> RunDriver<Jet, Rk4Stepper<Jet>, BrentTermination<Jet>>(
+    const Scenario<Jet>&);
+template SimulationResult<double> RunDriver<double, Fnol3ListingStepper<double>,
+                                            SecantTermination<double>>(const Scenario<double>&);
+template SimulationResult<Jet> RunDriver<Jet, Fnol3ListingStepper<Jet>, SecantTermination<Jet>>(
+    const Scenario<Jet>&);
+
+}  // namespace sixdof

@@ -1,0 +1,90 @@
+#include "simulation/event_set.h"
+
+#include "sixdof/core/scalar.h"
+#include "sixdof/math/root_finding.h"
+
+namespace sixdof {
+
+template <typename T>
+std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model) {
+  std::vector<SwitchingEvent> events;
+  if (model.aero.force_free_above_m) {
+    // g = h - A_H; above A_H (g > 0) the aerodynamic loads are off.
+    const SwitchAction aero_off_above = [](bool above, FlightPhase* phase) {
+      phase->aero = above ? AeroSwitch::kOff : AeroSwitch::kOn;
+    };
+    events.push_back(
+        {{EventQuantity::kAltitude, *model.aero.force_free_above_m, true}, aero_off_above});
+  }
+  return events;
+}
+
+template <typename T>
+EventSet<T>::EventSet(const Model<T>& model, const std::vector<TerminalEvent>& terminal,
+                      std::vector<SwitchingEvent> switching)
+    : model_(model), switching_(std::move(switching)) {
+  terminal_.reserve(terminal.size());
+  for (const TerminalEvent& e : terminal) terminal_.push_back({e, 0.0});
+}
+
+template <typename T>
+EventSet<T>::EventSet(const Scenario<T>& s)
+    : EventSet(s.model, MakeTerminalEvents(s.termination, s.model.atmosphere),
+               MakeSwitchingEvents(s.model)) {}
+
+template <typename T>
+double EventSet<T>::Evaluate(const EventFunction& g, double t, const StateVector<T>& y) const {
+  return Value(EvaluateEvent(g, model_, t, y));
+}
+
+template <typename T>
+bool EventSet<T>::Start(double t, const StateVector<T>& y, FlightPhase* phase) {
+  for (TerminalEventState& e : terminal_) e.g_end = Evaluate(e.event.g, t, y);
+  for (SwitchingEvent& e : switching_) {
+    e.g_positive = Evaluate(e.g, t, y) > 0.0;
+    e.action(e.g_positive, phase);
+  }
+  return !switching_.empty();
+}
+
+template <typename T>
+int EventSet<T>::LocateSwitch(const StepView<T>& step, double* t_switch) const {
+  int first = -1;
+  for (std::size_t i = 0; i < switching_.size(); ++i) {
+    const SwitchingEvent& e = switching_[i];
+    const double g_new = Evaluate(e.g, step.t1, *step.y1);
+    if ((g_new > 0.0) == e.g_positive) continue;  // still on the same side
+    const auto g = [&](double t) { return Evaluate(e.g, t, step.dense->Evaluate(t)); };
+    const double g_old = g(step.t0);
+    const double t_i = (g_old > 0.0) == (g_new > 0.0)
+                           ? step.t0  // the step began on the boundary
+                           : FindBracketedRoot(g, step.t0, step.t1, g_old, g_new, 1e-12);
+    if (t_i < step.t1 && (first < 0 || t_i < *t_switch)) {
+      first = static_cast<int>(i);
+      *t_switch = t_i;
+    }
+  }
+  return first;
+}
+
+template <typename T>
+void EventSet<T>::Switch(int index, FlightPhase* phase) {
+  SwitchingEvent& e = switching_[static_cast<std::size_t>(index)];
+  e.g_positive = !e.g_positive;
+  e.action(e.g_positive, phase);
+}
+
+template <typename T>
+void EventSet<T>::EndStep(double t, const StateVector<T>& y) {
+  for (TerminalEventState& e : terminal_) {
+    e.g_start = e.g_end;
+    e.g_end = Evaluate(e.event.g, t, y);
+  }
+}
+
+template class EventSet<double>;
+template class EventSet<Jet>;
+template std::vector<SwitchingEvent> MakeSwitchingEvents<double>(const Model<double>&);
+template std::vector<SwitchingEvent> MakeSwitchingEvents<Jet>(const Model<Jet>&);
+
+}  // namespace sixdof

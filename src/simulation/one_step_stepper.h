@@ -1,0 +1,71 @@
+#pragma once
+// The one-step methods behind the driver (simulation/stepper.h): DOPRI5 with its error
+// control and 4th-order dense output, and classical RK4 at a fixed step with a cubic Hermite.
+// A method is its first step, its attempt (simulation/dopri5_step.h) and its controller
+// (simulation/step_controller.h); the stepper around them is shared: the attempt, TERM's
+// [l_B] correction of the accepted state followed by a new derivative (DOPRI5's
+// first-same-as-last stage does not see the correction), and two buffers that alternate as
+// start and end of a step, so committing a step copies nothing.
+
+#include <array>
+#include <type_traits>
+
+#include "sixdof/simulation/scenario.h"
+#include "simulation/dopri5_step.h"
+#include "simulation/right_hand_side.h"
+#include "simulation/step_controller.h"
+#include "simulation/step_view.h"
+
+namespace sixdof {
+
+/// An attempt's result; RK4 fills the same record with error_norm = 0 and a cubic Hermite.
+template <typename T>
+using StepTrial = Dopri5Result<T, kStateSize>;
+
+enum class OneStepMethod { kDopri5, kRk4 };
+
+template <typename T, OneStepMethod kMethod>
+class OneStepStepper {
+ public:
+  using Controller = std::conditional_t<kMethod == OneStepMethod::kDopri5, Dopri5Controller,
+                                        FixedStepController>;
+
+  OneStepStepper(const IntegratorOptions& options, RightHandSide<T>& rhs)
+      : o_(options), rhs_(rhs), controller_(options) {}
+
+  void Start(double t0, const StateVector<T>& y0, const StateVector<T>& f0, double t_end);
+  StepKind Advance(double t_end);
+  int pieces() const { return 1; }
+  StepView<T> piece(int /*i*/) const { return view_; }
+  void Continue() { controller_.Grow(); }
+  void Restart(double t, const StateVector<T>& y, const StateVector<T>& f);
+
+  double t() const { return t_; }
+  const StateVector<T>& y() const { return buffers_[current_].y_new; }
+  double h() const { return controller_.h(); }
+  const StepFailure& failure() const { return failure_; }
+
+ private:
+  /// The first step: DOPRI5 initial_step_s or Hairer's (one evaluation); RK4 fixed_step_s.
+  double InitialStep(double t0, const StateVector<T>& y0, const StateVector<T>& f0,
+                     double t_end);
+  /// One step of h from (t, y, f) into *out; returns the error norm (<= 1 accepts).
+  double Attempt(double t, const StateVector<T>& y, const StateVector<T>& f, double h,
+                 StepTrial<T>* out);
+
+  const IntegratorOptions& o_;
+  RightHandSide<T>& rhs_;
+  Controller controller_;
+  std::array<StepTrial<T>, 2> buffers_;  ///< buffers_[current_]: the state at t_
+  int current_ = 0;
+  double t_ = 0.0;
+  StepView<T> view_;
+  StepFailure failure_;
+};
+
+template <typename T>
+using Dopri5Stepper = OneStepStepper<T, OneStepMethod::kDopri5>;
+template <typename T>
+using Rk4Stepper = OneStepStepper<T, OneStepMethod::kRk4>;
+
+}  // namespace sixdof
