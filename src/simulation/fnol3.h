@@ -35,8 +35,9 @@
 //                 H = HB, NB = 1 (Runge-Kutta start again), the step floor |H| > 1e-6 |t|
 //                 (XABS), NG counting restarts at the floor, the tenth ends the run (126)
 //   78-82         IterationStep(): the termination iterations' plain Runge-Kutta steps
-//                 (simulation/fnol3_driver.cc does the secant on TERM's function)
-//   117-125       output control: the driver's (samples after every step)
+//                 (simulation/secant_termination.cc does the secant on TERM's function)
+//   117-125       output control: the driver's observer (simulation/observer.h), a sample
+//                 every KY(9) committed steps
 //
 // Reading the OCR text:
 //  - EC = Y(N+3): FNOL-3's Y is MAIN's C, and with N = 19 this is C(22), which MAIN sets to
@@ -60,12 +61,12 @@
 //    the derivative is evaluated after it (one evaluation, as label 70).
 //  - A pair (labels 31-58) is committed when its check passes; the listing prints the first
 //    step of a pair before the check and may then restart from before it. Termination is
-//    tested on committed steps (the driver's), so a crossing inside a rejected pair is found
-//    again with the smaller step.
+//    tested on committed steps (simulation/driver.cc), so a crossing inside a rejected pair
+//    is found again with the smaller step.
 //  - The last step (pair) is shortened to end exactly at t_end (the listing stops at the
 //    first step with t >= t_t); FNOL-3's own formulas are unchanged otherwise.
 //  - `zero_below`: DERIV flushes |C(I)| <= 1e-7 to 0, and label 885 then leaves that
-//    component out of the check (HA = 1000); the 6-DOF driver sets 1e-7 in report units.
+//    component out of the check (HA = 1000); simulation/fnol3_listing_stepper.cc sets 1e-7.
 //  - The listing runs in single precision with a double-precision YD; here everything is
 //    double (or Jet).
 
@@ -157,7 +158,7 @@ class Fnol3Stepper {
   }
 
   /// Runge-Kutta start again from (t, y) with the current step (label 110: NB = 1), e.g. after
-  /// the driver switched the aerodynamic loads at the force-free altitude.
+  /// a switching event of the driver changed the aerodynamic loads (the force-free altitude).
   void Restart(double t, const Vector& y, const Vector& f) {
     t_ = t;
     y_ = y;
