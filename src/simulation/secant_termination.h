@@ -28,6 +28,16 @@
 
 namespace sixdof {
 
+/// Where the iterations end: the point and its derivative, the segment ending there (for the
+/// samples before it) and the last step.
+template <typename T>
+struct SecantEnd {
+  double t;
+  StateVector<T> y, f;
+  DenseSegment<T, kStateSize> segment;
+  double h;
+};
+
 template <typename T>
 class SecantTermination {
  public:
@@ -46,6 +56,12 @@ class SecantTermination {
   double Tolerance(const EventFunction& g) const;
 
  private:
+  /// Labels 78-82 from *end (the crossing step's end); false when the state became
+  /// non-finite (the run has ended).
+  bool Iterate(const TerminalHit& hit, const TerminalEvent& event, double t_stop,
+               const StepView<T>& step, Fnol3ListingStepper<T>& stepper,
+               const EventSet<T>& events, RunContext<T>& run, SecantEnd<T>* end) const;
+
   double length_unit_m_;
 };
 
