@@ -22,16 +22,16 @@ bool AdvancesTime(double t, double h, StepFailure* failure) {
 
 bool Dopri5Controller::Propose(double t, double t_end, StepProposal* proposal,
                                StepFailure* failure) {
-  if (rejected_ && h_ < o_.min_step_s) {  // the error control's step after a rejection
+  if (rejected_ && h_ < min_step_s_) {  // the error control's step after a rejection
     *failure = {SimulationStatus::kStepUnderflow,
-                "error control needs a step below min_step_s = " + std::to_string(o_.min_step_s) +
+                "error control needs a step below min_step_s = " + std::to_string(min_step_s_) +
                     " s at t = " + std::to_string(t) + " s"};
     return false;
   }
-  if (o_.max_step_s > 0.0) h_ = std::min(h_, o_.max_step_s);
+  if (max_step_s_ > 0.0) h_ = std::min(h_, max_step_s_);
   proposal->last = ReachesFinalTime(t + h_, t_end, rejected_);
   if (proposal->last) h_ = t_end - t;
-  if (!proposal->last && h_ < o_.min_step_s) {
+  if (!proposal->last && h_ < min_step_s_) {
     *failure = {SimulationStatus::kStepUnderflow, "step " + std::to_string(h_) +
                                                       " s below min_step_s at t = " +
                                                       std::to_string(t) + " s"};
@@ -64,7 +64,7 @@ void Dopri5Controller::Grow() {
 
 bool FixedStepController::Propose(double t, double t_end, StepProposal* proposal,
                                   StepFailure* failure) {
-  if (o_.max_step_s > 0.0) h_ = std::min(h_, o_.max_step_s);
+  if (max_step_s_ > 0.0) h_ = std::min(h_, max_step_s_);
   proposal->last = ReachesFinalTime(t + h_, t_end);
   if (proposal->last) h_ = t_end - t;
   proposal->h = h_;

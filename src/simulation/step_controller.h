@@ -36,7 +36,8 @@ bool AdvancesTime(double t, double h, StepFailure* failure);
 
 class Dopri5Controller {
  public:
-  explicit Dopri5Controller(const IntegratorOptions& options) : o_(options) {}
+  explicit Dopri5Controller(const IntegratorOptions& options)
+      : min_step_s_(options.min_step_s), max_step_s_(options.max_step_s) {}
 
   void Start(double h0) { h_ = h0; }
   /// The step to attempt from t (clamped, shortened to end at t_end); false with *failure when
@@ -49,7 +50,8 @@ class Dopri5Controller {
   double h() const { return h_; }
 
  private:
-  const IntegratorOptions& o_;
+  double min_step_s_;
+  double max_step_s_;  ///< 0: none
   double h_ = 0.0;
   double error_norm_ = 0.0;    ///< of the last accepted step
   bool rejected_ = false;      ///< the last attempt was rejected
@@ -58,7 +60,8 @@ class Dopri5Controller {
 
 class FixedStepController {
  public:
-  explicit FixedStepController(const IntegratorOptions& options) : o_(options) {}
+  explicit FixedStepController(const IntegratorOptions& options)
+      : max_step_s_(options.max_step_s) {}
 
   void Start(double h0) { h_ = h0; }
   bool Propose(double t, double t_end, StepProposal* proposal, StepFailure* failure);
@@ -67,7 +70,7 @@ class FixedStepController {
   double h() const { return h_; }
 
  private:
-  const IntegratorOptions& o_;
+  double max_step_s_;  ///< 0: none
   double h_ = 0.0;
 };
 

@@ -19,13 +19,17 @@ IntegratorOptions Options() {
   return o;
 }
 
-/// Proposes from t (t_end far away) and returns the step.
-double Propose(Dopri5Controller& c, double t = 0.0, double t_end = 100.0) {
+/// A proposal from t that must succeed.
+template <typename Controller>
+StepProposal MustPropose(Controller& c, double t, double t_end) {
   StepProposal p;
   StepFailure failure;
   EXPECT_TRUE(c.Propose(t, t_end, &p, &failure)) << failure.message;
-  return p.h;
+  return p;
 }
+
+/// Proposes from 0 (t_end far away) and returns the step.
+double Propose(Dopri5Controller& c) { return MustPropose(c, 0.0, 100.0).h; }
 
 TEST(Dopri5ControllerTest, RejectsAboveOneAndShrinksByTheFifthRootWithinLimits) {
   const IntegratorOptions o = Options();
@@ -69,17 +73,13 @@ TEST(Dopri5ControllerTest, ClampsToMaxStepAndEndsTheLastStepExactlyAtTheFinalTim
   o.max_step_s = 0.3;
   Dopri5Controller c(o);
   c.Start(1.0);
-  StepProposal p;
-  StepFailure failure;
-  ASSERT_TRUE(c.Propose(0.0, 10.0, &p, &failure));
-  EXPECT_EQ(p.h, 0.3);
-  EXPECT_FALSE(p.last);
-  ASSERT_TRUE(c.Propose(9.8, 10.0, &p, &failure));  // 10.1 > 10: shortened
-  EXPECT_TRUE(p.last);
-  EXPECT_DOUBLE_EQ(p.h, 10.0 - 9.8);
+  EXPECT_EQ(MustPropose(c, 0.0, 10.0).h, 0.3);
+  EXPECT_FALSE(MustPropose(c, 0.0, 10.0).last);
+  const StepProposal last = MustPropose(c, 9.8, 10.0);  // 10.1 > 10: shortened
+  EXPECT_TRUE(last.last);
+  EXPECT_DOUBLE_EQ(last.h, 10.0 - 9.8);
   c.Start(0.3);
-  ASSERT_TRUE(c.Propose(10.0 - 0.3 - 1e-13, 10.0, &p, &failure));  // a sliver would remain
-  EXPECT_TRUE(p.last);
+  EXPECT_TRUE(MustPropose(c, 10.0 - 0.3 - 1e-13, 10.0).last);  // a sliver would remain
 }
 
 TEST(Dopri5ControllerTest, StepsBelowMinStepOrBelowTheResolutionOfTimeAreUnderflows) {
@@ -131,16 +131,15 @@ TEST(FixedStepControllerTest, KeepsItsStepEndsAtTheFinalTimeAndNeedsTimeToAdvanc
   IntegratorOptions o = Options();
   FixedStepController c(o);
   c.Start(0.25);
-  StepProposal p;
-  StepFailure failure;
-  ASSERT_TRUE(c.Propose(0.0, 1.0, &p, &failure));
-  EXPECT_EQ(p.h, 0.25);
+  EXPECT_EQ(MustPropose(c, 0.0, 1.0).h, 0.25);
   EXPECT_TRUE(c.Accept(1e9));  // no error control
   c.Grow();
-  ASSERT_TRUE(c.Propose(0.9, 1.0, &p, &failure));
-  EXPECT_TRUE(p.last);
-  EXPECT_DOUBLE_EQ(p.h, 0.1);
+  const StepProposal last = MustPropose(c, 0.9, 1.0);
+  EXPECT_TRUE(last.last);
+  EXPECT_DOUBLE_EQ(last.h, 0.1);
   c.Start(0.25);
+  StepProposal p;
+  StepFailure failure;
   EXPECT_FALSE(c.Propose(1e17, 2e17, &p, &failure));
   EXPECT_EQ(failure.status, SimulationStatus::kStepUnderflow);
 }
