@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(sixdof VERSION 0.1.0 LANGUAGES CXX)
+project(sixdof VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +20,8 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
+# Install layout (lib/, include/, bin/, lib/cmake/sixdof/, share/doc/sixdof/): src/CMakeLists.txt.
+include(GNUInstallDirs)
 add_subdirectory(src)
 
 if(SIXDOF_BUILD_TESTS)

@@ -17,9 +17,13 @@ file(GLOB_RECURSE SIXDOF_LIBRARY_SOURCES CONFIGURE_DEPENDS
 
 add_library(sixdof ${SIXDOF_LIBRARY_SOURCES})
 add_library(sixdof::sixdof ALIAS sixdof)
+# Public headers: include/sixdof/ (installed); private ones: src/ (never installed, and never
+# included by a public header).
 target_include_directories(sixdof
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(sixdof PUBLIC cxx_std_20)  # the public headers are C++20
 target_compile_definitions(sixdof PUBLIC SIXDOF_VERSION="${PROJECT_VERSION}")
 target_compile_options(sixdof PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sixdof
@@ -33,3 +37,29 @@ set_target_properties(sixdof_cli PROPERTIES OUTPUT_NAME sixdof
 target_include_directories(sixdof_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(sixdof_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sixdof_cli PRIVATE sixdof::sixdof CLI11::CLI11)
+
+# Installation and the CMake package: find_package(sixdof 0.2) + sixdof::sixdof (and the CLI
+# as sixdof::cli). The config (cmake/sixdofConfig.cmake.in) finds Eigen and Ceres (public) and,
+# for the static library, its private link dependencies toml++, NLopt and Ipopt (pkg-config).
+include(CMakePackageConfigHelpers)
+set(SIXDOF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sixdof)
+set_target_properties(sixdof PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+set_target_properties(sixdof_cli PROPERTIES EXPORT_NAME cli)
+install(TARGETS sixdof sixdof_cli EXPORT sixdofTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/sixdof
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(EXPORT sixdofTargets NAMESPACE sixdof:: DESTINATION ${SIXDOF_CMAKE_DIR})
+get_target_property(SIXDOF_LIBRARY_TYPE sixdof TYPE)
+configure_package_config_file(cmake/sixdofConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/sixdofConfig.cmake INSTALL_DESTINATION ${SIXDOF_CMAKE_DIR})
+# 0.x: a minor release may change the API, so 0.2 accepts 0.2.* only.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sixdofConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sixdofConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/sixdofConfigVersion.cmake DESTINATION ${SIXDOF_CMAKE_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+  DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -44,3 +44,6 @@ add_test(NAME regression.shipped_problems
           $<TARGET_FILE:regression_fingerprint>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(regression.shipped_problems PROPERTIES LABELS regression TIMEOUT 600)
+
+# The installed package seen from a downstream project (ctest -L package).
+add_subdirectory(package)
