@@ -112,6 +112,18 @@ TEST(FitCli, GpsCoastConvergesAndReportsProgressOnStderr) {
   }
 }
 
+/// A measurement file with the program version of its comment line left out (provenance, not
+/// data: "# sixdof measure 0.1.0: ..." -> "# sixdof measure: ...").
+std::string WithoutVersion(std::string text) {
+  const std::string key = "# sixdof measure ";
+  const std::size_t at = text.find(key);
+  if (at != std::string::npos) {
+    const std::size_t colon = text.find(':', at);
+    if (colon != std::string::npos) text.erase(at + key.size() - 1, colon - (at + key.size() - 1));
+  }
+  return text;
+}
+
 TEST(FitCli, TheMeasurementFilesAreReproducedByTheirSixdofMeasureCommands) {
   const fs::path out = FreshTempDir("cli_measure");
   // The commands of problems/fit/*/README.md, run from the problem folders.
@@ -123,7 +135,8 @@ TEST(FitCli, TheMeasurementFilesAreReproducedByTheirSixdofMeasureCommands) {
         "--sigma 0.003,0.0015,0.0015,0.1,0.1 --every 0.005 --start 0.005 --end 0.25 --seed " +
         std::to_string(100 + shot) + " --quiet --out " + (out / (name + ".csv")).string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(ReadFile(out / (name + ".csv")), ReadFile(SourceDir() / "problems/fit/spark_range" / (name + ".csv")));
+    EXPECT_EQ(WithoutVersion(ReadFile(out / (name + ".csv"))),
+              WithoutVersion(ReadFile(SourceDir() / "problems/fit/spark_range" / (name + ".csv"))));
   }
   const CommandResult r = RunCommand(
       "cd " + (SourceDir() / "problems/fit/gps_coast").string() + " && " + CliPath().string() + " measure coast.toml "
@@ -131,7 +144,8 @@ TEST(FitCli, TheMeasurementFilesAreReproducedByTheirSixdofMeasureCommands) {
       "--sigma 2.7e-5,3.9e-5,5,0.2,0.2,0.2 --every 0.1,0.1,0.1,0.02,0.02,0.02 --start 0.02 "
       "--seed 7 --quiet --out " + (out / "coast.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(ReadFile(out / "coast.csv"), ReadFile(SourceDir() / "problems/fit/gps_coast/coast.csv"));
+  EXPECT_EQ(WithoutVersion(ReadFile(out / "coast.csv")),
+            WithoutVersion(ReadFile(SourceDir() / "problems/fit/gps_coast/coast.csv")));
 }
 
 TEST(FitCli, BadInputExitsTwoAndWritesNothing) {
