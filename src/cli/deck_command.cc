@@ -49,6 +49,7 @@ int RunDeckCommand(const DeckOptions& options) {
   for (const DeckRun& run : deck.runs) {
     sixdof::RunOptions run_options;
     run_options.every_steps = DeckSampleStride(run);  // listing.txt's steps
+    run_options.stop_on_interrupt = true;
     scenarios.push_back(PrepareRun(run.spec, run_options));
   }
   files.Lock();

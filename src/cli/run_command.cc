@@ -67,6 +67,7 @@ int RunRunCommand(const RunCommandOptions& options) {
           : std::filesystem::path(options.out_dir);
   sixdof::RunOptions run_options;
   run_options.resonance = options.resonance || spec.analysis.resonance;
+  run_options.stop_on_interrupt = true;
   Scenario<double> scenario = PrepareRun(spec, run_options);
   OutputSet files(out);
   files.Lock();

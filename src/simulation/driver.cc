@@ -3,6 +3,7 @@
 #include <string>
 #include <utility>
 
+#include "sixdof/core/interrupt.h"
 #include "sixdof/core/scalar.h"
 #include "simulation/brent_termination.h"
 #include "simulation/event_set.h"
@@ -82,6 +83,13 @@ SimulationResult<T> Driver<T, StepperT, Termination>::Run() {
     if (result_.stats.steps >= max_steps) {
       Fail(SimulationStatus::kMaxSteps,
            "step guard of " + std::to_string(max_steps) + " steps reached at t = " +
+               std::to_string(stepper_.t()) + " s",
+           stepper_.t(), stepper_.y(), stepper_.h());
+      return std::move(result_);
+    }
+    if (s_.integrator.stop_on_interrupt && InterruptRequested()) {
+      Fail(SimulationStatus::kInterrupted,
+           "interrupted (signal " + std::to_string(InterruptSignal()) + ") at t = " +
                std::to_string(stepper_.t()) + " s",
            stepper_.t(), stepper_.y(), stepper_.h());
       return std::move(result_);

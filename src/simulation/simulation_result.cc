@@ -9,6 +9,7 @@ const char* ToString(SimulationStatus status) {
     case SimulationStatus::kMaxSteps: return "max_steps";
     case SimulationStatus::kNonFiniteState: return "non_finite_state";
     case SimulationStatus::kOutsideAtmosphereModel: return "outside_atmosphere_model";
+    case SimulationStatus::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

@@ -13,6 +13,7 @@ namespace sixdof {
 Scenario<double> PrepareRun(const ProblemSpec& spec, const RunOptions& options) {
   Scenario<double> scenario = BuildScenario<double>(spec);
   if (options.every_steps >= 0) scenario.output.every_steps = options.every_steps;
+  scenario.integrator.stop_on_interrupt = options.stop_on_interrupt;
   return scenario;
 }
 

@@ -26,6 +26,9 @@ struct IntegratorOptions {
   double fixed_step_s = 0.01;   ///< kRk4
   long max_steps = 10000000;    ///< step guard -> status kMaxSteps
   bool orthogonality_correction = true;  ///< TERM's correction of [l_B] after every step
+  /// SIGINT/SIGTERM (core/interrupt.h) end the run at the next step with status kInterrupted
+  /// (the CLI's run and deck); off inside studies, which stop between evaluations instead.
+  bool stop_on_interrupt = false;
   int orthogonality_iterations = 3;
   // kFnol3 (simulation/fnol3.h); its initial step G (ENE = 0: every step) is fixed_step_s.
   int fnol3_mode = 2;                ///< J = KY(3): 1 Runge-Kutta, 2 then Adams-Moulton, 3 no adjustment

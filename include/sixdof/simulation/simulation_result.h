@@ -15,6 +15,7 @@ enum class SimulationStatus {
   kMaxSteps,               ///< the step guard was reached
   kNonFiniteState,         ///< NaN or infinity in the state or its derivative
   kOutsideAtmosphereModel, ///< the vehicle left the altitude range of the atmosphere model
+  kInterrupted,            ///< SIGINT/SIGTERM with IntegratorOptions::stop_on_interrupt
 };
 
 enum class TerminationReason {

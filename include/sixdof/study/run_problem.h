@@ -17,6 +17,7 @@ namespace sixdof {
 struct RunOptions {
   bool resonance = false;  ///< also the resonance analysis (as [analysis] resonance = true)
   int every_steps = -1;    ///< >= 0: replaces output.every_steps (the deck's listing stride)
+  bool stop_on_interrupt = false;  ///< SIGINT/SIGTERM end the simulation (IntegratorOptions)
 };
 
 struct RunResult {
