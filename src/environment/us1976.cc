@@ -8,12 +8,16 @@
 // segments in geometric altitude Z. Pressure and density come from the number densities of
 // N2, O, O2, Ar, He and H, which the standard defines by first-order diffusion equations
 // (molecular and eddy diffusion, thermal diffusion, the vertical-flow terms of Table 7, the
-// hydrogen flux). Those are integrated once, at static initialization, with classical
-// fourth-order Runge-Kutta at 10 m steps, and ln(p), ln(rho) and their exact Z-derivatives
-// (from the same equations) are stored at grid nodes 50 m apart below 150 km, 250 m to
-// 500 km and 500 m above. A call evaluates a cubic Hermite interpolant of ln(p) and ln(rho):
-// C1 in Z, so Jet derivatives are continuous. Checked by step halving and a 10 m grid: the
-// integration is converged to 4e-10 and the interpolation to 1.5e-9 (relative).
+// hydrogen flux). Those are integrated on the first call above 86 km (never before main, nor
+// in a run that stays below 86 km), with classical fourth-order Runge-Kutta, one step from
+// each grid node to the next, and ln(p), ln(rho) and their exact Z-derivatives (from the same
+// equations) are stored at the nodes: 50 m apart below 150 km, 250 m to 500 km and 500 m
+// above (about 3700 steps, 2 ms). A call evaluates a cubic Hermite interpolant of ln(p) and
+// ln(rho): C1 in Z, so Jet derivatives are continuous. Checked against 2.5 m steps (which
+// agree with 5 m steps to 2.5e-12): the integration is converged to 9e-11 and the
+// interpolation to 1.5e-9 (relative). A step that starts or ends on a break of T(Z) (91,
+// 110 km) evaluates T there on the step's own side; evaluating the lower side's 239.99973 K
+// at the 110 km start made the integration first order (2e-9 at 10 m steps, before).
 //
 // The grid is split where the equations themselves are not smooth, so no interpolation cell
 // straddles a kink or a step: 100 km (the mean molecular weight in the N2 equation and in the
@@ -118,12 +122,6 @@ AirProperties<T> CalcLower(const T& z) {
   out.speed_of_sound_mps = sqrt((kGamma * kRStar / kM0) * t_m);
   return out;
 }
-
-// Build the tables during static initialization, so the first trajectory does not pay for it
-// (a call from another translation unit's static initializer still works: Lower() and
-// Upper() build on first use).
-[[maybe_unused]] const bool kTablesBuilt =
-    (static_cast<void>(Lower()), us1976::BuildUpperTables(), true);
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include "environment/us1976_upper.h"
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -106,11 +107,16 @@ void DiffusionSlopes(double z, const Regime& regime, bool upper_side, const doub
   const double ratio = kR0 / (kR0 + z);
   const double g = kG0 * ratio * ratio;
   const double g_rt = g / (kRStar * t);
-  const double ln_t = std::log(t);
 
-  double n[kSpeciesCount];
-  for (int s = 0; s < kSpeciesCount; ++s) n[s] = std::exp(y[s] - kTemperaturePower[s] * ln_t);
-  if (!regime.with_hydrogen) n[kH] = 0.0;
+  // The number densities enter the slopes only through the background gas of the eddy and
+  // molecular diffusion terms (below 115 km) and of the hydrogen flux term.
+  double n[kSpeciesCount] = {};
+  const bool h_flux = regime.with_hydrogen && regime.h_flux;
+  if (z < kZEddyTop || h_flux || n_out != nullptr) {
+    const double ln_t = std::log(t);
+    for (int s = 0; s < kSpeciesCount; ++s) n[s] = std::exp(y[s] - kTemperaturePower[s] * ln_t);
+    if (!regime.with_hydrogen) n[kH] = 0.0;
+  }
 
   // N2: mixed (M0) below 100 km, own weight above.
   dy[kN2] = -(regime.above_mixing ? kSpeciesM[kN2] : kM0) * g_rt;
@@ -141,7 +147,7 @@ void DiffusionSlopes(double z, const Regime& regime, bool upper_side, const doub
   dy[kH] = 0.0;
   if (regime.with_hydrogen) {
     dy[kH] = -kSpeciesM[kH] * g_rt;
-    if (regime.h_flux) {
+    if (h_flux) {
       const double n_bg = n[kN2] + n[kO] + n[kO2] + n[kAr] + n[kHe];
       const double d = kDiffA[kH] * std::pow(t / 273.15, kDiffB[kH]) / n_bg;
       dy[kH] -= kHydrogenFlux / (d * n[kH]);
@@ -158,13 +164,14 @@ void DiffusionSlopes(double z, const Regime& regime, bool upper_side, const doub
 void Rk4Step(double z, double dz, const Regime& regime, double* y) {
   double k1[kSpeciesCount], k2[kSpeciesCount], k3[kSpeciesCount], k4[kSpeciesCount];
   double w[kSpeciesCount];
-  DiffusionSlopes(z, regime, false, y, k1);
+  // A step's ends may sit on a break of T(Z) (91, 110 km): evaluate there on the step's side.
+  DiffusionSlopes(z, regime, dz > 0.0, y, k1);
   for (int s = 0; s < kSpeciesCount; ++s) w[s] = y[s] + 0.5 * dz * k1[s];
   DiffusionSlopes(z + 0.5 * dz, regime, false, w, k2);
   for (int s = 0; s < kSpeciesCount; ++s) w[s] = y[s] + 0.5 * dz * k2[s];
   DiffusionSlopes(z + 0.5 * dz, regime, false, w, k3);
   for (int s = 0; s < kSpeciesCount; ++s) w[s] = y[s] + dz * k3[s];
-  DiffusionSlopes(z + dz, regime, false, w, k4);
+  DiffusionSlopes(z + dz, regime, dz < 0.0, w, k4);
   for (int s = 0; s < kSpeciesCount; ++s)
     y[s] += dz / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
 }
@@ -178,8 +185,6 @@ struct SegmentSpec {
   double dz;  // node spacing, m
   Regime regime;
 };
-
-constexpr double kIntegrationStep = 10.0;  // m, RK4 step (divides every node spacing)
 
 constexpr std::array<SegmentSpec, 5> kSegments = {{
     {kZ7, kZMixing, 50.0, {false, false, true}},
@@ -236,15 +241,16 @@ Node MakeNode(double z, const Regime& regime, bool upper_side, const double* y) 
   return node;
 }
 
-// Integrates from `z_from` to `z_to` (either direction) in steps of about kIntegrationStep.
+// Integrates from node `z_from` to the next node `z_to` (either direction): one RK4 step.
 void Integrate(double z_from, double z_to, const Regime& regime, double* y) {
-  const int steps = static_cast<int>(std::fabs(z_to - z_from) / kIntegrationStep + 0.5);
-  const double dz = (z_to - z_from) / steps;
-  for (int i = 0; i < steps; ++i) Rk4Step(z_from + i * dz, dz, regime, y);
+  Rk4Step(z_from, z_to - z_from, regime, y);
 }
+
+std::atomic<bool> g_built{false};
 
 UpperTable* BuildUpperTable() {
   static UpperTable table;  // static storage
+  g_built.store(true);
   std::size_t index = 0;
   for (std::size_t s = 0; s < kSegments.size(); ++s) {
     table.first[s] = index;
@@ -320,7 +326,7 @@ const UpperTable& Upper() {
 
 }  // namespace
 
-void BuildUpperTables() { static_cast<void>(Upper()); }
+bool UpperTablesBuilt() { return g_built.load(); }
 
 template <typename T>
 AirProperties<T> CalcUpper(const T& z) {

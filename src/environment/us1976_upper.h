@@ -9,7 +9,8 @@ namespace sixdof::us1976 {
 template <typename T>
 AirProperties<T> CalcUpper(const T& z);
 
-/// Builds the interpolation tables (idempotent; first use builds them otherwise).
-void BuildUpperTables();
+/// Whether this process has built the interpolation grid yet (the first CalcUpper call does;
+/// nothing before main does: tests/unit/environment/us1976_lazy_test.cc).
+bool UpperTablesBuilt();
 
 }  // namespace sixdof::us1976
