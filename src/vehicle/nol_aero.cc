@@ -1,9 +1,11 @@
 #include "sixdof/vehicle/nol_aero.h"
 
+#include <array>
 #include <cmath>
 
 #include "sixdof/core/scalar.h"
 #include "sixdof/core/units.h"
+#include "math/table_arguments.h"
 #include "vehicle/nol_loads.h"
 
 namespace sixdof {
@@ -12,24 +14,16 @@ namespace {
 constexpr const char* kNames[kNumNolCoefficients] = {"cx", "cxp", "cy", "cz", "cl", "cldelta",
                                                      "clp", "cm", "cn", "cmq", "cnp", "cmdeltaa"};
 
-/// Value of one coefficient at (M, alpha_bar_deg, theta'_deg), using as many leading
-/// arguments as its table has.
-template <typename T>
-T Evaluate(const Table& table, const T& mach, const T& aoa_deg, const T& roll_deg) {
-  switch (table.dimension()) {
-    case 1: return table.Evaluate(mach);
-    case 2: return table.Evaluate(mach, aoa_deg);
-    default: return table.Evaluate(mach, aoa_deg, roll_deg);
-  }
-}
+bool IsExactlyZero(double x) { return x == 0.0; }
+bool IsExactlyZero(const Jet& x) { return x.a == 0.0 && x.v.isZero(0.0); }
 
+/// Value of one coefficient at the shared arguments (M, alpha_bar_deg, theta'_deg), using as
+/// many leading arguments as its table has; tables on one grid share the cell searches.
 template <typename T>
-T Lookup(const NolCoefficientData<T>& c, const T& mach, const T& aoa_deg, const T& roll_deg) {
+T Lookup(const NolCoefficientData<T>& c, TableArguments<T, 3>& args) {
   if (c.table == nullptr) return c.constant * c.scale;
-  T value = Evaluate(*c.table, mach, aoa_deg, roll_deg);
-  for (const NolNodeDelta<T>& node : c.node_deltas) {
-    value += node.delta * Evaluate(*node.weight, mach, aoa_deg, roll_deg);
-  }
+  T value = args.Evaluate(*c.table);
+  for (const NolNodeDelta<T>& node : c.node_deltas) value += node.delta * args.Evaluate(*node.weight);
   return value * c.scale;
 }
 
@@ -73,22 +67,30 @@ AeroLoads<T> CalcNolLoads(const NolAero<T>& m, const AeroInput<T>& in, const Vec
   const T k = m.reference_length_m / (T(2.0) * v);
   const T p_hat = w.x() * k, q_hat = w.y() * k, r_hat = w.z() * k;  // pd/2V, qd/2V, rd/2V
 
-  const T cx = Lookup(c[kNolCx], in.mach, aoa_deg, roll_deg);
-  const T cxp = Lookup(c[kNolCxp], in.mach, aoa_deg, roll_deg);
-  const T cy = Lookup(c[kNolCy], in.mach, aoa_deg, roll_deg);
-  const T cz = Lookup(c[kNolCz], in.mach, aoa_deg, roll_deg);
-  const T cl = Lookup(c[kNolCl], in.mach, aoa_deg, roll_deg);
-  const T cldelta = Lookup(c[kNolCldelta], in.mach, aoa_deg, roll_deg);
-  const T clp = Lookup(c[kNolClp], in.mach, aoa_deg, roll_deg);
-  const T cm = Lookup(c[kNolCm], in.mach, aoa_deg, roll_deg);
-  const T cn = Lookup(c[kNolCn], in.mach, aoa_deg, roll_deg);
-  const T cnp = Lookup(c[kNolCnp], in.mach, aoa_deg, roll_deg);
-  const T cmda = Lookup(c[kNolCmdeltaA], in.mach, aoa_deg, roll_deg);
+  const std::array<T, 3> x = {in.mach, aoa_deg, roll_deg};
+  TableArguments<T, 3> args(x);
+  const T cx = Lookup(c[kNolCx], args);
+  const T cxp = Lookup(c[kNolCxp], args);
+  const T cy = Lookup(c[kNolCy], args);
+  const T cz = Lookup(c[kNolCz], args);
+  const T cl = Lookup(c[kNolCl], args);
+  const T cldelta = Lookup(c[kNolCldelta], args);
+  const T clp = Lookup(c[kNolClp], args);
+  const T cm = Lookup(c[kNolCm], args);
+  const T cn = Lookup(c[kNolCn], args);
+  const T cnp = Lookup(c[kNolCnp], args);
+  const T cmda = Lookup(c[kNolCmdeltaA], args);
   // C_mq at |alpha| in C_M and at |beta| in C_N (the report's rule below eq 6).
-  const T cmq_pitch = Lookup(c[kNolCmq], in.mach, T(abs(in.alpha_rad) * deg), roll_deg);
-  const T cmq_yaw = Lookup(c[kNolCmq], in.mach, T(abs(in.beta_rad) * deg), roll_deg);
+  const std::array<T, 3> x_pitch = {in.mach, T(abs(in.alpha_rad) * deg), roll_deg};
+  const std::array<T, 3> x_yaw = {in.mach, T(abs(in.beta_rad) * deg), roll_deg};
+  TableArguments<T, 3> pitch(x_pitch), yaw(x_yaw);
+  const T cmq_pitch = Lookup(c[kNolCmq], pitch);
+  const T cmq_yaw = Lookup(c[kNolCmq], yaw);
 
-  const T s_nr = sin(in.roll_nonrolling_rad), c_nr = cos(in.roll_nonrolling_rad);
+  // sin and cos of phi' only where the asymmetry terms use them (exactly 0 otherwise).
+  const bool asymmetric = !IsExactlyZero(m.asymmetry_a_rad) || !IsExactlyZero(m.asymmetry_b_rad);
+  const T s_nr = asymmetric ? T(sin(in.roll_nonrolling_rad)) : T(0.0);
+  const T c_nr = asymmetric ? T(cos(in.roll_nonrolling_rad)) : T(0.0);
   const T coeff_x = cx + cxp * p_hat;
   const T coeff_y = cy * c_theta + cz * s_theta;
   const T coeff_z = cz * c_theta - cy * s_theta;

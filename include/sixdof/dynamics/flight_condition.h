@@ -38,4 +38,8 @@ FlightCondition<T> CalcFlightCondition(const Model<T>& model, const T& t, const 
 template <typename T>
 void CalcAeroAngles(const Vec3<T>& v_air_B, AeroInput<T>* out);
 
+/// The same for the angles in `needs` (AeroAngleNeeds bits); the others are set to zero.
+template <typename T>
+void CalcAeroAngles(const Vec3<T>& v_air_B, unsigned needs, AeroInput<T>* out);
+
 }  // namespace sixdof

@@ -28,9 +28,15 @@
 //
 // Evaluation allocates nothing and throws nothing. Calling it with a span whose size is not
 // dimension() is a programming error and aborts.
+//
+// Tables on one grid share their cell searches: Evaluate is Locate (the cell and the weights
+// along every axis: a GridPoint) followed by Interpolate, and tables with the same breakpoints
+// and mode hold the same grid (grids are interned at construction), so a model with many
+// coefficient tables on one grid locates its arguments once (src/math/table_arguments.h).
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,6 +50,25 @@ enum class Interpolation {
 
 /// Largest number of independent variables of a Table (stack arrays are sized by it).
 inline constexpr int kMaxTableDimension = 4;
+
+struct TableGrid;  // private (src/math/table_grid.h)
+
+/// An argument located on one axis of a grid: its cell and the weights along that axis
+/// (kLinear: w[0], the fraction of the cell; kMonotoneCubic: the Hermite weights of the lower
+/// value, lower slope, upper value and upper slope).
+template <typename T>
+struct AxisPoint {
+  int cell = 0;
+  std::array<T, 4> w;
+};
+
+/// A point located on a grid (Table::Locate): valid for every table with that grid().
+template <typename T>
+struct GridPoint {
+  const TableGrid* grid = nullptr;
+  std::size_t base = 0;  ///< offset of the cell's lower corner in the row-major values
+  std::array<AxisPoint<T>, kMaxTableDimension> axis;
+};
 
 class Table {
  public:
@@ -77,6 +102,21 @@ class Table {
     return Evaluate(std::span<const T>(x));
   }
 
+  /// Locates x (x.size() == dimension()) on the grid. `reuse`, when not null, is a point of
+  /// the same x on another grid: its axes that this grid shares are copied, not searched.
+  template <typename T>
+  void Locate(std::span<const T> x, GridPoint<T>* point,
+              const GridPoint<T>* reuse = nullptr) const;
+
+  /// The function at a point located on this table's grid (point.grid == grid(), else abort).
+  /// Evaluate(x) is Interpolate(Locate(x)), bit for bit.
+  template <typename T>
+  T Interpolate(const GridPoint<T>& point) const;
+
+  /// Identity of the grid: equal for two tables exactly when their breakpoints (bit for bit)
+  /// and interpolation modes are equal.
+  const TableGrid* grid() const { return grid_.get(); }
+
   const std::string& name() const { return name_; }
   int dimension() const { return dimension_; }
   bool empty() const { return dimension_ == 0; }
@@ -85,10 +125,12 @@ class Table {
   Interpolation mode() const { return mode_; }
 
  private:
+  void Validate() const;
+  void BuildHermite();
   template <typename T, int N>
-  T EvaluateLinear(const T* x) const;
+  T InterpolateLinear(const GridPoint<T>& p) const;
   template <typename T, int N>
-  T EvaluateCubic(const T* x) const;
+  T InterpolateCubic(const GridPoint<T>& p) const;
 
   std::string name_;
   std::vector<std::vector<double>> axes_;
@@ -96,13 +138,7 @@ class Table {
   Interpolation mode_ = Interpolation::kLinear;
   int dimension_ = 0;
 
-  // Evaluation data, laid out for the lookup.
-  std::vector<double> breakpoints_;    // all axes, concatenated
-  std::vector<double> inverse_width_;  // 1 / (b[j+1] - b[j]) per cell, same offsets
-  std::array<std::size_t, kMaxTableDimension> offset_{};  // axis i: breakpoints_[offset_[i]...]
-  std::array<int, kMaxTableDimension> size_{};            // breakpoints on axis i
-  std::array<std::size_t, kMaxTableDimension> stride_{};  // in values_
-  std::array<std::size_t, (1 << kMaxTableDimension)> corner_{};  // offsets of the 2^N cell corners
+  std::shared_ptr<const TableGrid> grid_;  // interned: breakpoints, strides, corners
   // kMonotoneCubic: per grid node, 2^N numbers: entry S (bit i set = differentiated along axis
   // i) is the mixed partial d^|S| f / prod_{i in S} dx_i at the node.
   std::vector<double> hermite_;

@@ -71,10 +71,29 @@ struct AeroModel {
   std::optional<double> force_free_above_m;
 };
 
-/// Whether the model reads the aerodynamic angles of AeroInput (else they need not be computed).
+/// Which aerodynamic angles of AeroInput a model reads (bits; the others need not be computed).
+enum AeroAngleNeeds : unsigned {
+  kNoAeroAngles = 0,
+  kNeedsTotalAoa = 1,   ///< alpha_bar (eq 9)
+  kNeedsAeroRoll = 2,   ///< phi (eq 10)
+  kNeedsAlphaBeta = 4,  ///< alpha and beta (eqs 7, 8)
+  kAllAeroAngles = 7,
+};
+
+/// The angles the model reads: the constant model none; the table model alpha_bar for a table
+/// with an alpha_bar axis, phi for one with a theta' axis, alpha and beta for a C_mq table with
+/// an alpha_bar axis (read at |alpha| and |beta|).
 template <typename T>
-bool UsesAeroAngles(const AeroModel<T>& model) {
-  return model.kind != AeroKind::kConstant;
+unsigned NeededAeroAngles(const AeroModel<T>& model) {
+  if (model.kind == AeroKind::kConstant) return kNoAeroAngles;
+  unsigned needs = kNoAeroAngles;
+  for (int c = 0; c < kNumNolCoefficients; ++c) {
+    const Table* table = model.nol.coefficients[static_cast<std::size_t>(c)].table.get();
+    const int dimension = table != nullptr ? table->dimension() : 0;
+    if (dimension >= 2) needs |= c == kNolCmq ? kNeedsAlphaBeta : kNeedsTotalAoa;
+    if (dimension >= 3) needs |= kNeedsAeroRoll;
+  }
+  return needs;
 }
 
 /// Aerodynamic force and moment in the integration body frame.

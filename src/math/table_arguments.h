@@ -1,0 +1,52 @@
+#pragma once
+// Private: one set of arguments shared by many tables (math/table.h). TableArguments holds the
+// argument values and the points located for them on the last few grids; a table on one of
+// those grids (the same grid object: the same breakpoints and mode) is interpolated at once,
+// a table on a new grid is located first, copying the axes it shares with a grid already
+// located. So a model with twelve coefficient tables on two grids, (M, alpha_bar) and
+// (M, alpha_bar, theta'), searches each argument once per evaluation, and any mix of grids
+// stays correct.
+
+#include <array>
+#include <cstddef>
+#include <cstdlib>
+#include <span>
+
+#include "sixdof/math/table.h"
+
+namespace sixdof {
+
+template <typename T, std::size_t K>
+class TableArguments {
+ public:
+  explicit TableArguments(const std::array<T, K>& x) : x_(x) {}
+  TableArguments(const TableArguments&) = delete;
+  TableArguments& operator=(const TableArguments&) = delete;
+
+  /// The table at the first dimension() arguments, bit for bit Table::Evaluate; a table with
+  /// more axes than arguments is a programming error and aborts (as Evaluate does).
+  T Evaluate(const Table& table) {
+    const TableGrid* grid = table.grid();
+    for (int s = 0; s < used_; ++s) {
+      if (slots_[static_cast<std::size_t>(s)].grid == grid) {
+        return table.Interpolate(slots_[static_cast<std::size_t>(s)]);
+      }
+    }
+    const int n = table.dimension();
+    if (n > static_cast<int>(K)) std::abort();
+    const int s = used_ < kSlots ? used_++ : (next_++ % kSlots);
+    GridPoint<T>& slot = slots_[static_cast<std::size_t>(s)];
+    const GridPoint<T>* reuse = s > 0 ? &slots_[0] : (used_ > 1 ? &slots_[1] : nullptr);
+    table.Locate(std::span<const T>(x_.data(), static_cast<std::size_t>(n)), &slot, reuse);
+    return table.Interpolate(slot);
+  }
+
+ private:
+  static constexpr int kSlots = 3;
+  const std::array<T, K>& x_;
+  std::array<GridPoint<T>, kSlots> slots_;
+  int used_ = 0;
+  int next_ = 0;
+};
+
+}  // namespace sixdof
