@@ -206,9 +206,10 @@ AeroModel<T> BuildAero(const AeroSpec& a, ScalarSource<T>& get) {
 
 IntegratorOptions BuildIntegrator(const IntegratorSpec& i, const DynamicsSpec& d) {
   IntegratorOptions o;
-  o.method = i.method == "rk4"     ? IntegratorMethod::kRk4
-             : i.method == "fnol3" ? IntegratorMethod::kFnol3
-                                   : IntegratorMethod::kDopri5;
+  o.method = i.method == "rk4"      ? IntegratorMethod::kRk4
+             : i.method == "fnol3"  ? IntegratorMethod::kFnol3
+             : i.method == "dop853" ? IntegratorMethod::kDop853
+                                    : IntegratorMethod::kDopri5;
   o.relative_tolerance = i.relative_tolerance;
   o.absolute_tolerance = i.absolute_tolerance;
   o.initial_step_s = i.initial_step_s;

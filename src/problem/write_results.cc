@@ -70,9 +70,10 @@ std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& s
 
   const IntegratorStats& st = result.stats;
   j.BeginObject("integrator")
-      .String("method", scenario.integrator.method == IntegratorMethod::kRk4     ? "rk4"
-                        : scenario.integrator.method == IntegratorMethod::kFnol3 ? "fnol3"
-                                                                                 : "dopri5")
+      .String("method", scenario.integrator.method == IntegratorMethod::kRk4      ? "rk4"
+                        : scenario.integrator.method == IntegratorMethod::kFnol3  ? "fnol3"
+                        : scenario.integrator.method == IntegratorMethod::kDop853 ? "dop853"
+                                                                                  : "dopri5")
       .Number("relative_tolerance", scenario.integrator.relative_tolerance)
       .Number("absolute_tolerance", scenario.integrator.absolute_tolerance)
       .Integer("steps", st.steps)

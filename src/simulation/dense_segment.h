@@ -1,7 +1,10 @@
 #pragma once
 // Continuous extension of one accepted step, in Hairer's form
 //   y(t0 + u h) = r1 + u (r2 + (1 - u)(r3 + u (r4 + (1 - u) r5))),  u in [0, 1].
-// DOPRI5 fills all five (4th-order dense output); a cubic Hermite (RK4) has r5 = 0.
+// DOPRI5 fills all five (4th-order dense output); a cubic Hermite (RK4) has r5 = 0. DOP853's
+// 7th-order dense output (`seventh_order`) replaces r5 by
+//   r5 + u (r6 + (1 - u)(r7 + u r8))
+// (Hairer, Norsett & Wanner, Solving ODEs I, II.6, CONTD8).
 
 #include <Eigen/Core>
 
@@ -13,6 +16,8 @@ struct DenseSegment {
   double t0 = 0.0;
   double h = 0.0;
   Vector r1, r2, r3, r4, r5;
+  Vector r6, r7, r8;            ///< seventh_order only
+  bool seventh_order = false;
 
   /// Cubic Hermite through (y0, f0) and (y1, f1).
   void SetHermite(double t_start, double step, const Vector& y0, const Vector& f0,
@@ -24,11 +29,16 @@ struct DenseSegment {
     r3 = f0 * T(h) - r2;
     r4 = r2 - f1 * T(h) - r3;
     r5.setZero();
+    seventh_order = false;
   }
 
   Vector Evaluate(double t) const {
     const T u = T((t - t0) / h);
     const T v = T(1.0) - u;
+    if (seventh_order) {
+      const Vector c = r5 + (r6 + (r7 + r8 * u) * v) * u;
+      return r1 + (r2 + (r3 + (r4 + c * v) * u) * v) * u;
+    }
     return r1 + (r2 + (r3 + (r4 + r5 * v) * u) * v) * u;
   }
 
@@ -36,12 +46,31 @@ struct DenseSegment {
   Vector EvaluateDerivative(double t) const {
     const T u = T((t - t0) / h);
     const T v = T(1.0) - u;
+    if (seventh_order) return EvaluateDerivative7(u, v);
     const Vector a = r4 + r5 * v;
     const Vector b = r3 + a * u;
     const Vector c = r2 + b * v;
     const Vector db = a - r5 * u;
     const Vector dc = -b + db * v;
     return (c + dc * u) / T(h);
+  }
+
+ private:
+  /// The nested form y = r1 + u F, F = r2 + v E, E = r3 + u D, D = r4 + v C, C = r5 + u B,
+  /// B = r6 + v A, A = r7 + u r8 (v = 1 - u), differentiated level by level.
+  Vector EvaluateDerivative7(const T& u, const T& v) const {
+    const Vector a = r7 + r8 * u;
+    const Vector b = r6 + a * v;
+    const Vector c = r5 + b * u;
+    const Vector d = r4 + c * v;
+    const Vector e = r3 + d * u;
+    const Vector f = r2 + e * v;
+    const Vector db = -a + r8 * v;
+    const Vector dc = b + db * u;
+    const Vector dd = -c + dc * v;
+    const Vector de = d + dd * u;
+    const Vector df = -e + de * v;
+    return (f + df * u) / T(h);
   }
 };
 

@@ -165,6 +165,10 @@ template SimulationResult<double> RunDriver<double, Dopri5Stepper<double>,
                                             BrentTermination<double>>(const Scenario<double>&);
 template SimulationResult<Jet> RunDriver<Jet, Dopri5Stepper<Jet>, BrentTermination<Jet>>(
     const Scenario<Jet>&);
+template SimulationResult<double> RunDriver<double, Dop853Stepper<double>,
+                                            BrentTermination<double>>(const Scenario<double>&);
+template SimulationResult<Jet> RunDriver<Jet, Dop853Stepper<Jet>, BrentTermination<Jet>>(
+    const Scenario<Jet>&);
 template SimulationResult<double> RunDriver<double, Rk4Stepper<double>,
                                             BrentTermination<double>>(const Scenario<double>&);
 template SimulationResult<Jet> RunDriver<Jet, Rk4Stepper<Jet>, BrentTermination<Jet>>(

@@ -2,6 +2,7 @@
 
 #include "sixdof/core/scalar.h"
 #include "simulation/attitude_correction.h"
+#include "simulation/dop853_step.h"
 
 namespace sixdof {
 
@@ -12,7 +13,8 @@ double OneStepStepper<T, kMethod>::InitialStep(double t0, const StateVector<T>& 
     return o_.fixed_step_s;
   } else {
     if (o_.initial_step_s > 0.0) return o_.initial_step_s;
-    return HairerInitialStep<T, kStateSize>(rhs_, t0, y0, f0, o_, t_end);
+    const int order = kMethod == OneStepMethod::kDop853 ? 8 : 5;
+    return HairerInitialStep<T, kStateSize>(rhs_, t0, y0, f0, o_, t_end, order);
   }
 }
 
@@ -21,6 +23,9 @@ double OneStepStepper<T, kMethod>::Attempt(double t, const StateVector<T>& y,
                                            const StateVector<T>& f, double h, StepTrial<T>* out) {
   if constexpr (kMethod == OneStepMethod::kDopri5) {
     AttemptDopri5Step<T, kStateSize>(rhs_, t, y, f, h, o_.relative_tolerance,
+                                     o_.absolute_tolerance, out);
+  } else if constexpr (kMethod == OneStepMethod::kDop853) {
+    AttemptDop853Step<T, kStateSize>(rhs_, t, y, f, h, o_.relative_tolerance,
                                      o_.absolute_tolerance, out);
   } else {
     Rk4Step<T, kStateSize>(rhs_, t, y, f, h, &out->y_new, &out->f_new);
@@ -66,6 +71,8 @@ StepKind OneStepStepper<T, kMethod>::Advance(double t_end) {
 
 template class OneStepStepper<double, OneStepMethod::kDopri5>;
 template class OneStepStepper<Jet, OneStepMethod::kDopri5>;
+template class OneStepStepper<double, OneStepMethod::kDop853>;
+template class OneStepStepper<Jet, OneStepMethod::kDop853>;
 template class OneStepStepper<double, OneStepMethod::kRk4>;
 template class OneStepStepper<Jet, OneStepMethod::kRk4>;
 

@@ -1,6 +1,7 @@
 #pragma once
 // The one-step methods behind the driver (simulation/stepper.h): DOPRI5 with its error
-// control and 4th-order dense output, and classical RK4 at a fixed step with a cubic Hermite.
+// control and 4th-order dense output, DOP853 with its error control and 7th-order dense output
+// (simulation/dop853_step.h), and classical RK4 at a fixed step with a cubic Hermite.
 // A method is its first step, its attempt (simulation/dopri5_step.h) and its controller
 // (simulation/step_controller.h); the stepper around them is shared: the attempt, TERM's
 // [l_B] correction of the accepted state followed by a new derivative (DOPRI5's
@@ -22,16 +23,16 @@ namespace sixdof {
 template <typename T>
 using StepTrial = Dopri5Result<T, kStateSize>;
 
-enum class OneStepMethod { kDopri5, kRk4 };
+enum class OneStepMethod { kDopri5, kDop853, kRk4 };
 
 template <typename T, OneStepMethod kMethod>
 class OneStepStepper {
  public:
-  using Controller = std::conditional_t<kMethod == OneStepMethod::kDopri5, Dopri5Controller,
-                                        FixedStepController>;
+  static constexpr bool kAdaptive = kMethod != OneStepMethod::kRk4;
+  using Controller = std::conditional_t<kAdaptive, Dopri5Controller, FixedStepController>;
 
   OneStepStepper(const IntegratorOptions& options, RightHandSide<T>& rhs)
-      : o_(options), rhs_(rhs), controller_(options) {}
+      : o_(options), rhs_(rhs), controller_(MakeController(options)) {}
 
   void Start(double t0, const StateVector<T>& y0, const StateVector<T>& f0, double t_end);
   StepKind Advance(double t_end);
@@ -46,7 +47,11 @@ class OneStepStepper {
   const StepFailure& failure() const { return failure_; }
 
  private:
-  /// The first step: DOPRI5 initial_step_s or Hairer's (one evaluation); RK4 fixed_step_s.
+  static Controller MakeController(const IntegratorOptions& options) {
+    if constexpr (kMethod == OneStepMethod::kDop853) return Controller(options, kDop853Control);
+    else return Controller(options);
+  }
+  /// The first step: initial_step_s or Hairer's (one evaluation); RK4 fixed_step_s.
   double InitialStep(double t0, const StateVector<T>& y0, const StateVector<T>& f0,
                      double t_end);
   /// One step of h from (t, y, f) into *out; returns the error norm (<= 1 accepts).
@@ -65,6 +70,8 @@ class OneStepStepper {
 
 template <typename T>
 using Dopri5Stepper = OneStepStepper<T, OneStepMethod::kDopri5>;
+template <typename T>
+using Dop853Stepper = OneStepStepper<T, OneStepMethod::kDop853>;
 template <typename T>
 using Rk4Stepper = OneStepStepper<T, OneStepMethod::kRk4>;
 

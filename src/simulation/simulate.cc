@@ -15,6 +15,8 @@ SimulationResult<T> Simulate(const Scenario<T>& scenario) {
   switch (scenario.integrator.method) {
     case IntegratorMethod::kDopri5:
       return RunDriver<T, Dopri5Stepper<T>, BrentTermination<T>>(scenario);
+    case IntegratorMethod::kDop853:
+      return RunDriver<T, Dop853Stepper<T>, BrentTermination<T>>(scenario);
     case IntegratorMethod::kRk4:
       return RunDriver<T, Rk4Stepper<T>, BrentTermination<T>>(scenario);
     case IntegratorMethod::kFnol3:

@@ -43,7 +43,8 @@ bool Dopri5Controller::Propose(double t, double t_end, StepProposal* proposal,
 
 bool Dopri5Controller::Accept(double error_norm) {
   if (!std::isfinite(error_norm) || error_norm > 1.0) {
-    h_ *= std::isfinite(error_norm) ? std::max(0.2, 0.9 * std::pow(error_norm, -0.2)) : 0.25;
+    h_ *= std::isfinite(error_norm) ? std::max(c_.fac_min, 0.9 * std::pow(error_norm, -c_.exponent))
+                                    : 0.25;
     rejected_ = true;
     limit_growth_ = true;
     return false;
@@ -54,10 +55,11 @@ bool Dopri5Controller::Accept(double error_norm) {
 }
 
 void Dopri5Controller::Grow() {
-  const double fac_max = limit_growth_ ? 1.0 : 5.0;
+  const double fac_max = limit_growth_ ? 1.0 : c_.fac_max;
   const double factor =
-      error_norm_ == 0.0 ? fac_max
-                         : std::min(fac_max, std::max(0.2, 0.9 * std::pow(error_norm_, -0.2)));
+      error_norm_ == 0.0
+          ? fac_max
+          : std::min(fac_max, std::max(c_.fac_min, 0.9 * std::pow(error_norm_, -c_.exponent)));
   h_ *= factor;
   limit_growth_ = false;
 }

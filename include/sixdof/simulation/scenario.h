@@ -14,6 +14,7 @@ enum class IntegratorMethod {
   kDopri5,  ///< Dormand-Prince 5(4), error control, 4th-order dense output (default)
   kRk4,     ///< classical Runge-Kutta, fixed step; cubic Hermite dense output
   kFnol3,   ///< the report's FNOL-3 (simulation/fnol3.h); cubic Hermite dense output
+  kDop853,  ///< Dormand-Prince 8(5,3), error control, 7th-order dense output
 };
 
 struct IntegratorOptions {
