@@ -6,9 +6,25 @@
 //   r5 + u (r6 + (1 - u)(r7 + u r8))
 // (Hairer, Norsett & Wanner, Solving ODEs I, II.6, CONTD8).
 
+// A segment may be completed on first use: DOP853's dense output needs three more stages,
+// which a step that no sample, event or termination looks into never evaluates (`pending`).
+
 #include <Eigen/Core>
 
 namespace sixdof {
+
+template <typename T, int N>
+struct DenseSegment;
+
+/// What fills a pending segment's coefficients (simulation/dop853_step.h).
+template <typename T, int N>
+class DenseCompletion {
+ public:
+  virtual void Complete(DenseSegment<T, N>* segment) const = 0;
+
+ protected:
+  ~DenseCompletion() = default;
+};
 
 template <typename T, int N>
 struct DenseSegment {
@@ -18,21 +34,32 @@ struct DenseSegment {
   Vector r1, r2, r3, r4, r5;
   Vector r6, r7, r8;            ///< seventh_order only
   bool seventh_order = false;
+  /// Not null: the coefficients are filled by it on the first evaluation. The completion's
+  /// data must outlive that (the stepper's, until its next step).
+  const DenseCompletion<T, N>* pending = nullptr;
 
-  /// Cubic Hermite through (y0, f0) and (y1, f1).
-  void SetHermite(double t_start, double step, const Vector& y0, const Vector& f0,
-                  const Vector& y1, const Vector& f1) {
+  /// r1..r4 from the ends: y(t0) = y0, y'(t0) = f0, y(t0 + h) = y1, y'(t0 + h) = f1.
+  void SetEnds(double t_start, double step, const Vector& y0, const Vector& f0,
+               const Vector& y1, const Vector& f1) {
     t0 = t_start;
     h = step;
+    pending = nullptr;
     r1 = y0;
     r2 = y1 - y0;
     r3 = f0 * T(h) - r2;
     r4 = r2 - f1 * T(h) - r3;
+  }
+
+  /// Cubic Hermite through (y0, f0) and (y1, f1).
+  void SetHermite(double t_start, double step, const Vector& y0, const Vector& f0,
+                  const Vector& y1, const Vector& f1) {
+    SetEnds(t_start, step, y0, f0, y1, f1);
     r5.setZero();
     seventh_order = false;
   }
 
   Vector Evaluate(double t) const {
+    Ready();
     const T u = T((t - t0) / h);
     const T v = T(1.0) - u;
     if (seventh_order) {
@@ -44,6 +71,7 @@ struct DenseSegment {
 
   /// d y / d t of the interpolant.
   Vector EvaluateDerivative(double t) const {
+    Ready();
     const T u = T((t - t0) / h);
     const T v = T(1.0) - u;
     if (seventh_order) return EvaluateDerivative7(u, v);
@@ -56,6 +84,16 @@ struct DenseSegment {
   }
 
  private:
+  /// Completes a pending segment (the segment object itself is never const: it lives in a
+  /// stepper's buffers).
+  void Ready() const {
+    if (pending == nullptr) return;
+    const DenseCompletion<T, N>* completion = pending;
+    auto* self = const_cast<DenseSegment*>(this);
+    self->pending = nullptr;
+    completion->Complete(self);
+  }
+
   /// The nested form y = r1 + u F, F = r2 + v E, E = r3 + u D, D = r4 + v C, C = r5 + u B,
   /// B = r6 + v A, A = r7 + u r8 (v = 1 - u), differentiated level by level.
   Vector EvaluateDerivative7(const T& u, const T& v) const {

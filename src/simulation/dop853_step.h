@@ -1,13 +1,17 @@
 #pragma once
 // One Dormand-Prince 8(5,3) step with its 7th-order dense output (Hairer, Norsett & Wanner,
 // "Solving ODEs I", 2nd ed., II.5-II.6, code DOP853; coefficients in dop853_coefficients.h).
-// Twelve stages make the 8th-order solution; f at the new point is the next step's first stage
-// (FSAL) and the dense output's 13th; stages 14-16 complete the dense output. The error norm
+// Twelve stages make the 8th-order solution (eleven evaluations: the first is f at the start);
+// f at the new point is the next step's first stage (FSAL) and the dense output's 13th; stages
+// 14-16 complete the dense output, on its first use only (Dop853Dense, a DenseCompletion), so
+// a step that no sample or event looks into costs twelve evaluations. The error norm
 // is Hairer's blend of the 5th- and 3rd-order estimates,
 //   err = |h| E5 / sqrt(n (E5 + 0.01 E3)),  E_k = sum_i (e_k,i / sc_i)^2,
 // with sc_i = atol + rtol max(|y0_i|, |y1_i|), on value parts only.
 
+#include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "sixdof/core/scalar.h"
 #include "simulation/dop853_coefficients.h"
@@ -32,12 +36,29 @@ double Dop853ErrorNorm(const Eigen::Matrix<T, N, 1>& e5, const Eigen::Matrix<T, 
   return std::abs(h) * sum5 * std::sqrt(1.0 / (N * denominator));
 }
 
-/// One step of h from (t, y, f0 = f(t, y)) into *out (y_new, f_new = f(t + h, y_new),
-/// error_norm, dense). Fifteen evaluations of rhs.
+/// What a step keeps for its dense output: the stages 1, 6-12 and 13 (f at the new point
+/// before any correction of the state; evaluated on completion when the stepper corrected it).
+template <typename T, int N, typename Rhs>
+class Dop853Dense final : public DenseCompletion<T, N> {
+ public:
+  using V = Eigen::Matrix<T, N, 1>;
+  std::remove_reference_t<Rhs>* rhs = nullptr;
+  double t = 0.0, h = 0.0;
+  V y0, y1;
+  std::array<V, 8> k;    ///< stages 1, 6, 7, ..., 12
+  V k13;
+  bool have_k13 = false;
+
+  void Complete(DenseSegment<T, N>* segment) const override;
+};
+
+/// One step of h from (t, y, f0 = f(t, y)): y_new and error_norm into *out (f_new and the
+/// dense output are not made: FinishDop853Step, after acceptance), the stages into *stages.
+/// Eleven evaluations of rhs.
 template <typename T, int N, typename Rhs>
 void AttemptDop853Step(Rhs&& rhs, double t, const Eigen::Matrix<T, N, 1>& y,
                        const Eigen::Matrix<T, N, 1>& f0, double h, double rtol, double atol,
-                       Dopri5Result<T, N>* out) {
+                       Dopri5Result<T, N>* out, Dop853Dense<T, N, Rhs>* stages) {
   using V = Eigen::Matrix<T, N, 1>;
   using namespace dop853;
   const T th(h);
@@ -66,32 +87,54 @@ void AttemptDop853Step(Rhs&& rhs, double t, const Eigen::Matrix<T, N, 1>& y,
   const V e5 = er1 * k1 + er6 * k6 + er7 * k7 + er8 * k8 + er9 * k9 + er10 * k10 + er11 * k11 +
                er12 * k12;
   out->error_norm = Dop853ErrorNorm<T, N>(e5, e3, y, out->y_new, h, rtol, atol);
-  if (!(out->error_norm <= 1.0)) return;  // rejected: no f_new, no dense output
+  stages->rhs = &rhs;
+  stages->t = t;
+  stages->h = h;
+  stages->y0 = y;
+  stages->y1 = out->y_new;
+  stages->k = {k1, k6, k7, k8, k9, k10, k11, k12};
+  stages->have_k13 = false;
+}
 
-  out->f_new = rhs(t + h, out->y_new);
-  const V& k13 = out->f_new;
-  const V k14 = rhs(t + c14 * h, V(y + th * (a141 * k1 + a147 * k7 + a148 * k8 + a149 * k9 +
-                                             a1410 * k10 + a1411 * k11 + a1412 * k12 +
-                                             a1413 * k13)));
-  const V k15 = rhs(t + c15 * h, V(y + th * (a151 * k1 + a156 * k6 + a157 * k7 + a158 * k8 +
-                                             a1511 * k11 + a1512 * k12 + a1513 * k13 +
-                                             a1514 * k14)));
-  const V k16 = rhs(t + c16 * h, V(y + th * (a161 * k1 + a166 * k6 + a167 * k7 + a168 * k8 +
-                                             a169 * k9 + a1613 * k13 + a1614 * k14 +
-                                             a1615 * k15)));
-  DenseSegment<T, N>& ds = out->dense;
-  ds.t0 = t;
-  ds.h = h;
-  ds.seventh_order = true;
-  ds.r1 = y;
-  ds.r2 = out->y_new - y;
-  ds.r3 = th * k1 - ds.r2;
-  ds.r4 = ds.r2 - th * k13 - ds.r3;
-  V* rows[4] = {&ds.r5, &ds.r6, &ds.r7, &ds.r8};
+/// After acceptance: f_new = f(t + h, y_new) (one evaluation) and the pending dense output.
+template <typename T, int N, typename Rhs>
+void FinishDop853Step(Dopri5Result<T, N>* out, Dop853Dense<T, N, Rhs>* stages) {
+  out->f_new = (*stages->rhs)(stages->t + stages->h, out->y_new);
+  stages->k13 = out->f_new;
+  stages->have_k13 = true;
+  out->dense.pending = stages;
+}
+
+template <typename T, int N, typename Rhs>
+void Dop853Dense<T, N, Rhs>::Complete(DenseSegment<T, N>* ds) const {
+  using namespace dop853;
+  const T th(h);
+  const V f13 = have_k13 ? k13 : V((*rhs)(t + h, y1));
+  const V& k1 = k[0];
+  const V& k6 = k[1];
+  const V& k7 = k[2];
+  const V& k8 = k[3];
+  const V& k9 = k[4];
+  const V& k10 = k[5];
+  const V& k11 = k[6];
+  const V& k12 = k[7];
+  const V& y = y0;
+  const V k14 = (*rhs)(t + c14 * h, V(y + th * (a141 * k1 + a147 * k7 + a148 * k8 + a149 * k9 +
+                                                a1410 * k10 + a1411 * k11 + a1412 * k12 +
+                                                a1413 * f13)));
+  const V k15 = (*rhs)(t + c15 * h, V(y + th * (a151 * k1 + a156 * k6 + a157 * k7 + a158 * k8 +
+                                                a1511 * k11 + a1512 * k12 + a1513 * f13 +
+                                                a1514 * k14)));
+  const V k16 = (*rhs)(t + c16 * h, V(y + th * (a161 * k1 + a166 * k6 + a167 * k7 + a168 * k8 +
+                                                a169 * k9 + a1613 * f13 + a1614 * k14 +
+                                                a1615 * k15)));
+  ds->SetEnds(t, h, y0, k1, y1, f13);
+  ds->seventh_order = true;
+  V* rows[4] = {&ds->r5, &ds->r6, &ds->r7, &ds->r8};
   for (int r = 0; r < 4; ++r) {
     const double* w = d[r];
     *rows[r] = th * (w[0] * k1 + w[1] * k6 + w[2] * k7 + w[3] * k8 + w[4] * k9 + w[5] * k10 +
-                     w[6] * k11 + w[7] * k12 + w[8] * k13 + w[9] * k14 + w[10] * k15 +
+                     w[6] * k11 + w[7] * k12 + w[8] * f13 + w[9] * k14 + w[10] * k15 +
                      w[11] * k16);
   }
 }

@@ -65,12 +65,7 @@ void AttemptDopri5Step(Rhs&& rhs, double t, const Eigen::Matrix<T, N, 1>& y,
   out->error_norm = WeightedRmsNorm<T, N>(err, y, out->y_new, rtol, atol);
 
   DenseSegment<T, N>& d = out->dense;
-  d.t0 = t;
-  d.h = h;
-  d.r1 = y;
-  d.r2 = out->y_new - y;
-  d.r3 = th * k1 - d.r2;
-  d.r4 = d.r2 - th * k7 - d.r3;
+  d.SetEnds(t, h, y, k1, out->y_new, k7);
   d.r5 = th * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
 }
 

@@ -2,7 +2,6 @@
 
 #include "sixdof/core/scalar.h"
 #include "simulation/attitude_correction.h"
-#include "simulation/dop853_step.h"
 
 namespace sixdof {
 
@@ -26,7 +25,7 @@ double OneStepStepper<T, kMethod>::Attempt(double t, const StateVector<T>& y,
                                      o_.absolute_tolerance, out);
   } else if constexpr (kMethod == OneStepMethod::kDop853) {
     AttemptDop853Step<T, kStateSize>(rhs_, t, y, f, h, o_.relative_tolerance,
-                                     o_.absolute_tolerance, out);
+                                     o_.absolute_tolerance, out, &stages_[out == &buffers_[0] ? 0 : 1]);
   } else {
     Rk4Step<T, kStateSize>(rhs_, t, y, f, h, &out->y_new, &out->f_new);
     out->dense.SetHermite(t, h, y, f, out->y_new, out->f_new);
@@ -62,6 +61,10 @@ StepKind OneStepStepper<T, kMethod>::Advance(double t_end) {
   if (o_.orthogonality_correction) {
     CorrectAttitude(o_.orthogonality_iterations, &trial.y_new);
     trial.f_new = rhs_(t1, trial.y_new);
+    // DOP853: f at the uncorrected point (the dense output's 13th stage) only if it is used.
+    if constexpr (kMethod == OneStepMethod::kDop853) trial.dense.pending = &stages_[1 - current_];
+  } else if constexpr (kMethod == OneStepMethod::kDop853) {
+    FinishDop853Step(&trial, &stages_[1 - current_]);
   }
   view_ = {t_, t1, p.h, p.last, &start.y_new, &trial.y_new, &trial.f_new, &trial.dense};
   current_ = 1 - current_;

@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "sixdof/simulation/scenario.h"
+#include "simulation/dop853_step.h"
 #include "simulation/dopri5_step.h"
 #include "simulation/right_hand_side.h"
 #include "simulation/step_controller.h"
@@ -58,10 +59,16 @@ class OneStepStepper {
   double Attempt(double t, const StateVector<T>& y, const StateVector<T>& f, double h,
                  StepTrial<T>* out);
 
+  struct NoStages {};
+  /// DOP853: the stages each buffer's dense output is completed from (on first use).
+  using Stages = std::conditional_t<kMethod == OneStepMethod::kDop853,
+                                    Dop853Dense<T, kStateSize, RightHandSide<T>&>, NoStages>;
+
   const IntegratorOptions& o_;
   RightHandSide<T>& rhs_;
   Controller controller_;
   std::array<StepTrial<T>, 2> buffers_;  ///< buffers_[current_]: the state at t_
+  std::array<Stages, 2> stages_;         ///< of buffers_[i]
   int current_ = 0;
   double t_ = 0.0;
   StepView<T> view_;

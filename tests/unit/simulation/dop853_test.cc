@@ -17,10 +17,14 @@ using V2 = Eigen::Matrix<double, 2, 1>;
 
 V2 Oscillator(double /*t*/, const V2& y) { return V2(y(1), -y(0)); }
 
-Dopri5Result<double, 2> OneStep(double h) {
+using Stages = Dop853Dense<double, 2, V2 (&)(double, const V2&)>;
+
+/// One accepted step with its (pending) dense output; `stages` must outlive the result's use.
+Dopri5Result<double, 2> OneStep(double h, Stages* stages) {
   const V2 y(1.0, 0.0);
   Dopri5Result<double, 2> r;
-  AttemptDop853Step<double, 2>(Oscillator, 0.0, y, Oscillator(0.0, y), h, 1.0, 1.0, &r);
+  AttemptDop853Step<double, 2>(Oscillator, 0.0, y, Oscillator(0.0, y), h, 1.0, 1.0, &r, stages);
+  FinishDop853Step(&r, stages);
   return r;
 }
 
@@ -28,9 +32,11 @@ double GlobalError(int steps, double t_end) {
   const double h = t_end / steps;
   V2 y(1.0, 0.0);
   V2 f = Oscillator(0.0, y);
+  Stages stages;
   for (int i = 0; i < steps; ++i) {
     Dopri5Result<double, 2> r;
-    AttemptDop853Step<double, 2>(Oscillator, i * h, y, f, h, 1.0, 1.0, &r);
+    AttemptDop853Step<double, 2>(Oscillator, i * h, y, f, h, 1.0, 1.0, &r, &stages);
+    FinishDop853Step(&r, &stages);
     y = r.y_new;
     f = r.f_new;
   }
@@ -49,7 +55,8 @@ TEST(Dop853Test, IsEighthOrder) {
 TEST(Dop853Test, DenseOutputIsSeventhOrder) {
   // One step from t = 0: the interpolant's local error inside the step is O(h^8).
   const auto error_at = [](double h, double fraction) {
-    const Dopri5Result<double, 2> r = OneStep(h);
+    Stages stages;
+    const Dopri5Result<double, 2> r = OneStep(h, &stages);
     const double t = fraction * h;
     return (r.dense.Evaluate(t) - V2(std::cos(t), -std::sin(t))).norm();
   };
@@ -62,8 +69,12 @@ TEST(Dop853Test, DenseOutputIsSeventhOrder) {
 
 TEST(Dop853Test, DenseOutputMatchesTheStepAtItsEnds) {
   const double h = 0.3;
-  const Dopri5Result<double, 2> r = OneStep(h);
+  Stages stages;
+  const Dopri5Result<double, 2> r = OneStep(h, &stages);
   const V2 y0(1.0, 0.0);
+  EXPECT_NE(r.dense.pending, nullptr);  // completed on first use
+  EXPECT_NEAR((r.dense.Evaluate(0.0) - y0).norm(), 0.0, 1e-16);
+  EXPECT_EQ(r.dense.pending, nullptr);
   EXPECT_TRUE(r.dense.seventh_order);
   EXPECT_NEAR((r.dense.Evaluate(0.0) - y0).norm(), 0.0, 1e-16);
   EXPECT_NEAR((r.dense.Evaluate(h) - r.y_new).norm(), 0.0, 1e-15);
@@ -78,7 +89,8 @@ TEST(Dop853Test, DenseOutputMatchesTheStepAtItsEnds) {
 TEST(Dop853Test, ErrorEstimateShrinksWithTheStep) {
   // The estimate blends the 5th- and 3rd-order differences (E5 / sqrt(E5 + 0.01 E3)): it
   // falls at least like h^6 per step once E5 dominates.
-  const double ratio = OneStep(0.4).error_norm / OneStep(0.2).error_norm;
+  Stages a, b;
+  const double ratio = OneStep(0.4, &a).error_norm / OneStep(0.2, &b).error_norm;
   EXPECT_GT(std::log2(ratio), 5.5);
 }
 
@@ -120,6 +132,23 @@ TEST(Dop853Test, DoubleAndJetSimulationsAgree) {
     // through 1 s of flight.
     EXPECT_NEAR(Value(yj(i)), yd(i), 1e-10 * std::max(1.0, std::fabs(yd(i)))) << "state " << i;
   }
+}
+
+TEST(Dop853Test, DenseOutputCostsOnlyWhereItIsUsed) {
+  // Without samples: 11 stages + f at the corrected point per step (+ the start and Hairer's
+  // starting step); with a sample in every step also f at the uncorrected point and stages
+  // 14-16.
+  Scenario<double> s = SmoothVehicle<double>();
+  s.integrator.method = IntegratorMethod::kDop853;
+  s.termination.time_s = 1.0;
+  s.output.every_s = 0.0;
+  const SimulationResult<double> bare = Simulate(s);
+  ASSERT_TRUE(bare.ok()) << bare.message;
+  EXPECT_EQ(bare.stats.rhs_evaluations, 12 * bare.stats.steps + 11 * bare.stats.rejected_steps + 2);
+  s.output.every_s = 1e-4;  // a sample in every step
+  const SimulationResult<double> sampled = Simulate(s);
+  EXPECT_EQ(sampled.stats.steps, bare.stats.steps);
+  EXPECT_EQ(sampled.stats.rhs_evaluations, bare.stats.rhs_evaluations + 4 * bare.stats.steps);
 }
 
 TEST(Dop853Test, NeedsFewerStepsThanDopri5AtTightTolerance) {
