@@ -63,7 +63,12 @@ FlightCondition<T> CalcFlightCondition(const Model<T>& model, const T& t, const 
   a.airspeed_mps = SafeNorm3(a.v_air_B.x(), a.v_air_B.y(), a.v_air_B.z());  // eq 18
   a.mach = a.airspeed_mps / fc.air.speed_of_sound_mps;                      // eq 19
   a.dynamic_pressure_pa = T(0.5) * fc.air.density_kgpm3 * a.airspeed_mps * a.airspeed_mps;
-  CalcAeroAngles(a.v_air_B, full ? kAllAeroAngles : NeededAeroAngles(model.aero), &a);
+  const unsigned needs = full ? kAllAeroAngles : NeededAeroAngles(model.aero);
+  if (needs == kNoAeroAngles) {
+    a.alpha_rad = a.beta_rad = a.total_aoa_rad = a.aero_roll_rad = T(0.0);
+  } else {
+    CalcAeroAngles(a.v_air_B, needs, &a);
+  }
   a.roll_nonrolling_rad = y(state_index::kRollNonrolling);
   a.w_B = RatesB(y);
   a.w_air_B = a.w_B - fc.R_IB.transpose() * omega_I;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdlib>
+#include <optional>
 #include <span>
 
 #include "sixdof/math/table.h"
@@ -28,23 +29,24 @@ class TableArguments {
   T Evaluate(const Table& table) {
     const TableGrid* grid = table.grid();
     for (int s = 0; s < used_; ++s) {
-      if (slots_[static_cast<std::size_t>(s)].grid == grid) {
-        return table.Interpolate(slots_[static_cast<std::size_t>(s)]);
+      if (slots_[static_cast<std::size_t>(s)]->grid == grid) {
+        return table.Interpolate(*slots_[static_cast<std::size_t>(s)]);
       }
     }
     const int n = table.dimension();
     if (n > static_cast<int>(K)) std::abort();
     const int s = used_ < kSlots ? used_++ : (next_++ % kSlots);
-    GridPoint<T>& slot = slots_[static_cast<std::size_t>(s)];
-    const GridPoint<T>* reuse = s > 0 ? &slots_[0] : (used_ > 1 ? &slots_[1] : nullptr);
-    table.Locate(std::span<const T>(x_.data(), static_cast<std::size_t>(n)), &slot, reuse);
-    return table.Interpolate(slot);
+    std::optional<GridPoint<T>>& slot = slots_[static_cast<std::size_t>(s)];
+    if (!slot) slot.emplace();  // constructed on first use (a Jet point is 0.6 kB of zeros)
+    const GridPoint<T>* reuse = s > 0 ? &*slots_[0] : (used_ > 1 ? &*slots_[1] : nullptr);
+    table.Locate(std::span<const T>(x_.data(), static_cast<std::size_t>(n)), &*slot, reuse);
+    return table.Interpolate(*slot);
   }
 
  private:
   static constexpr int kSlots = 3;
   const std::array<T, K>& x_;
-  std::array<GridPoint<T>, kSlots> slots_;
+  std::array<std::optional<GridPoint<T>>, kSlots> slots_;
   int used_ = 0;
   int next_ = 0;
 };

@@ -81,11 +81,14 @@ AeroLoads<T> CalcNolLoads(const NolAero<T>& m, const AeroInput<T>& in, const Vec
   const T cnp = Lookup(c[kNolCnp], args);
   const T cmda = Lookup(c[kNolCmdeltaA], args);
   // C_mq at |alpha| in C_M and at |beta| in C_N (the report's rule below eq 6).
-  const std::array<T, 3> x_pitch = {in.mach, T(abs(in.alpha_rad) * deg), roll_deg};
-  const std::array<T, 3> x_yaw = {in.mach, T(abs(in.beta_rad) * deg), roll_deg};
-  TableArguments<T, 3> pitch(x_pitch), yaw(x_yaw);
-  const T cmq_pitch = Lookup(c[kNolCmq], pitch);
-  const T cmq_yaw = Lookup(c[kNolCmq], yaw);
+  T cmq_pitch = c[kNolCmq].constant * c[kNolCmq].scale, cmq_yaw = cmq_pitch;
+  if (c[kNolCmq].table != nullptr) {
+    const std::array<T, 3> x_pitch = {in.mach, T(abs(in.alpha_rad) * deg), roll_deg};
+    const std::array<T, 3> x_yaw = {in.mach, T(abs(in.beta_rad) * deg), roll_deg};
+    TableArguments<T, 3> pitch(x_pitch), yaw(x_yaw);
+    cmq_pitch = Lookup(c[kNolCmq], pitch);
+    cmq_yaw = Lookup(c[kNolCmq], yaw);
+  }
 
   // sin and cos of phi' only where the asymmetry terms use them (exactly 0 otherwise).
   const bool asymmetric = !IsExactlyZero(m.asymmetry_a_rad) || !IsExactlyZero(m.asymmetry_b_rad);
