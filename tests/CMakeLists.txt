@@ -47,3 +47,37 @@ set_tests_properties(regression.shipped_problems PROPERTIES LABELS regression TI
 
 # The installed package seen from a downstream project (ctest -L package).
 add_subdirectory(package)
+
+# libFuzzer targets (#15): configure a clang build with
+#   -DSIXDOF_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined"
+# Each target gets a ctest "fuzz.<name>" (label fuzz) that runs it for SIXDOF_FUZZ_SECONDS from
+# its seed corpus (the files of problems/ of its kind and tests/fuzz/seeds/).
+option(SIXDOF_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+set(SIXDOF_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz smoke test")
+if(SIXDOF_BUILD_FUZZERS)
+  set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  set(p ${PROJECT_SOURCE_DIR}/problems)
+  file(GLOB_RECURSE fuzz_problem_seeds ${p}/*.toml)
+  list(FILTER fuzz_problem_seeds EXCLUDE REGEX "/(optimize|fit)\\.toml$")
+  file(GLOB fuzz_optimize_seeds ${p}/optimize/finner_resonance/optimize.toml ${p}/optimize/finner_range/optimize.toml)
+  file(GLOB fuzz_fit_seeds ${p}/fit/spark_range/fit.toml)
+  file(GLOB fuzz_measurement_seeds ${p}/fit/*/*.csv)
+  file(GLOB fuzz_deck_seeds ${p}/legacy/*.dat)
+  file(GLOB fuzz_memtab_seeds ${fuzz_dir}/seeds/memtab/*)
+  file(GLOB fuzz_table_seeds ${fuzz_dir}/seeds/table_csv/*)
+  set(problem_fuzz_args ${p} ${fuzz_problem_seeds})
+  set(optimization_fuzz_args ${p}/optimize/finner_resonance ${fuzz_optimize_seeds})
+  set(fit_fuzz_args ${p}/fit/spark_range ${fuzz_fit_seeds})
+  set(measurements_fuzz_args ${p} ${fuzz_measurement_seeds})
+  set(deck_fuzz_args ${p}/legacy ${fuzz_deck_seeds})
+  set(memtab_fuzz_args ${p} ${fuzz_memtab_seeds})
+  set(table_csv_fuzz_args ${p} ${fuzz_table_seeds})
+  foreach(target problem_fuzz optimization_fuzz fit_fuzz measurements_fuzz deck_fuzz memtab_fuzz table_csv_fuzz)
+    add_executable(${target} ${fuzz_dir}/${target}.cc)
+    target_link_libraries(${target} PRIVATE sixdof::sixdof)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz.${target}
+      COMMAND bash ${fuzz_dir}/run_fuzz.sh $<TARGET_FILE:${target}> ${SIXDOF_FUZZ_SECONDS} ${${target}_args})
+    set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 900)
+  endforeach()
+endif()

@@ -104,7 +104,7 @@ TEST(FitCli, GpsCoastConvergesAndReportsProgressOnStderr) {
   EXPECT_EQ(ReadFile(again / "residuals.csv"), ReadFile(out / "residuals.csv"));
   EXPECT_EQ(ReadFile(again / "flights/coast/fitted.toml"), ReadFile(out / "flights/coast/fitted.toml"));
   // sixdof plot finds fit.json and draws measured vs fitted and the residuals per flight.
-  if (RunCommand("gnuplot --version").exit_code != 0) GTEST_SKIP() << "gnuplot is not installed";
+  SIXDOF_REQUIRE_GNUPLOT();
   const CommandResult plot = RunSixdof("plot " + out.string() + " --quiet");
   ASSERT_EQ(plot.exit_code, 0) << plot.output;
   for (const char* name : {"fit_coast_observables.png", "fit_coast_residuals.svg", "fit_coast_residuals.gp"}) {

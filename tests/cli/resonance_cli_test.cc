@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "support/csv_table.h"
+#include "support/reference.h"
 #include "support/run_command.h"
 
 namespace sixdof::testing {
@@ -13,7 +14,6 @@ namespace {
 
 const char* const kFinner = "problems/basic_finner/problem.toml";
 
-bool GnuplotAvailable() { return RunCommand("gnuplot --version").exit_code == 0; }
 
 TEST(ResonanceCli, RunWritesResonanceCsvAndTheSummaryCrossings) {
   const auto out = FreshTempDir("cli_resonance");
@@ -64,7 +64,7 @@ TEST(ResonanceCli, AnalysisKeyAndDeterminism) {
 }
 
 TEST(PlotCli, DrawsTheThreePlotsAsPngAndSvg) {
-  if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  SIXDOF_REQUIRE_GNUPLOT();
   const auto out = FreshTempDir("cli_plot");
   ASSERT_EQ(RunSixdof(std::string("run ") + kFinner + " --resonance --quiet --out " + out.string()).exit_code, 0);
   const CommandResult r = RunSixdof("plot " + out.string());
@@ -84,7 +84,7 @@ TEST(PlotCli, DrawsTheThreePlotsAsPngAndSvg) {
 }
 
 TEST(PlotCli, WithoutResonanceCsvDrawsWhatItCan) {
-  if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  SIXDOF_REQUIRE_GNUPLOT();
   const auto out = FreshTempDir("cli_plot_plain");
   ASSERT_EQ(RunSixdof("run problems/demo/finner_coast.toml --quiet --out " + out.string()).exit_code, 0);
   const auto figures = FreshTempDir("cli_plot_plain_figures");

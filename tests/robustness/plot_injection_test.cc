@@ -21,7 +21,6 @@ std::string ShellQuoted(const std::string& text) {
   return out + "'";
 }
 
-bool GnuplotAvailable() { return RunCommand("gnuplot --version").exit_code == 0; }
 
 /// Every file named PWNED* below `dir` (a command that ran would have made one).
 std::vector<std::string> Traces(const fs::path& dir) {
@@ -32,7 +31,7 @@ std::vector<std::string> Traces(const fs::path& dir) {
 }
 
 TEST(PlotInjection, NamesAndFoldersWithMetacharactersRunNoCommand) {
-  if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  SIXDOF_REQUIRE_GNUPLOT();
   const fs::path root = FreshTempDir("plot_injection");
   // Commands are relative to the working directory (root), so a trace lands inside root.
   const std::string name = "x`touch PWNED1`$(touch PWNED2)\\\" system(\\\"touch PWNED3\\\") '";
@@ -67,7 +66,7 @@ TEST(PlotInjection, NamesAndFoldersWithMetacharactersRunNoCommand) {
 }
 
 TEST(PlotInjection, TamperedFitResidualsAreRejected) {
-  if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot not installed (apt-get install gnuplot-nox)";
+  SIXDOF_REQUIRE_GNUPLOT();
   const fs::path dir = FreshTempDir("plot_injection_fit");
   {
     std::ofstream(dir / "fit.json") << "{}\n";

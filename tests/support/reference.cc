@@ -4,6 +4,16 @@
 
 namespace sixdof::testing {
 
+bool Required(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr && std::string(value) == "1";
+}
+
+bool GnuplotAvailable() {
+  static const bool available = std::system("gnuplot --version > /dev/null 2>&1") == 0;
+  return available;
+}
+
 std::filesystem::path ReferenceDir() {
   if (const char* env = std::getenv("SIXDOF_REFERENCE_DIR"); env != nullptr && *env != '\0') {
     return std::filesystem::path(env);

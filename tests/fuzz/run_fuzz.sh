@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# ctest "fuzz": a smoke run of one libFuzzer target from its seed corpus (files of problems/ and
+# tests/fuzz/seeds/). Fails on any crash, leak, sanitizer report or input slower than the
+# per-input timeout; the crashing input is kept in the artifact folder printed.
+# Usage: run_fuzz.sh FUZZER SECONDS WORKDIR SEED...   (WORKDIR: where relative files resolve)
+set -euo pipefail
+fuzzer=$1 seconds=$2 workdir=$3
+shift 3
+corpus=$(mktemp -d)
+artifacts=$(mktemp -d)
+trap 'rm -rf "$corpus"' EXIT
+for seed in "$@"; do cp "$seed" "$corpus/" 2>/dev/null || true; done
+cd "$workdir"
+"$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" 2>&1 | tail -25
+status=${PIPESTATUS[0]}
+if [ "$status" -ne 0 ]; then echo "fuzz: $fuzzer failed ($status); artifacts in $artifacts"; exit 1; fi
+rm -rf "$artifacts"
