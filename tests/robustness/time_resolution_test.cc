@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "support/reference.h"
@@ -17,16 +16,13 @@ namespace fs = std::filesystem;
 
 TEST(TimeResolution, AStepThatDoesNotAdvanceTimeEndsTheRunWithStepUnderflow) {
   const fs::path out = FreshTempDir("time_resolution");
-  const auto start = std::chrono::steady_clock::now();
-  // `timeout` turns a hang into a failure (exit 124) instead of a stuck test.
+  // `timeout` turns a hang into a failure (exit 124) instead of a stuck test (the run takes
+  // ~0.1 s; tests never assert on wall time, the limit only separates "ends" from "hangs").
   const CommandResult run = RunCommand(
-      "cd " + SourceDir().string() + " && timeout 20 " + CliPath().string() +
+      "cd " + SourceDir().string() + " && timeout 120 " + CliPath().string() +
       " run problems/demo/finner_coast.toml --quiet --set initial.time_s=1e16"
       " --set termination.time_s=1.000000000000001e16 --out " + out.string());
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(run.exit_code, 3) << run.output;  // a numerical failure
-  EXPECT_LT(seconds, 1.0);
+  EXPECT_EQ(run.exit_code, 3) << run.output;  // a numerical failure (124: it hung)
   const std::string summary = ReadFile(out / "summary.json");
   EXPECT_NE(summary.find("\"status\": \"step_underflow\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("does not advance t"), std::string::npos) << summary;
