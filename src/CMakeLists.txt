@@ -2,6 +2,7 @@
 # instantiated for the fixed scalar set (core/scalar.h), which keeps rebuilds cheap.
 file(GLOB_RECURSE SIXDOF_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/input/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/math/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/environment/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/vehicle/*.cc

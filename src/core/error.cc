@@ -1,9 +1,32 @@
 #include "sixdof/core/error.h"
 
+#include <cstdio>
 #include <sstream>
 
 namespace sixdof {
 namespace {
+
+/// User text made safe for a one-line message: control characters (a NUL would cut the
+/// message short, a line break would split it) as escapes (\n, \r, \u0000); tabs and UTF-8
+/// text stay.
+std::string Printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04X", byte);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 std::string JoinIssues(const std::vector<InputIssue>& issues) {
   std::string text;
@@ -19,16 +42,16 @@ std::string JoinIssues(const std::vector<InputIssue>& issues) {
 std::string InputIssue::Format() const {
   std::ostringstream out;
   if (!file.empty()) {
-    out << file;
+    out << Printable(file);
     if (line > 0) out << ':' << line;
     out << ": ";
   }
   if (!key_path.empty()) {
-    out << key_path;
-    out << (value.empty() ? " (missing)" : " = " + value);
+    out << Printable(key_path);
+    out << (value.empty() ? " (missing)" : " = " + Printable(value));
     out << ": ";
   } else if (!value.empty()) {
-    out << "'" << value << "': ";
+    out << "'" << Printable(value) << "': ";
   }
   out << "expected " << expected;
   return out.str();

@@ -50,7 +50,7 @@ std::optional<double> NumberOf(const toml::node& node) {
 bool IsRealScalarPath(std::string_view path) {
   if (IsTableScalarPath(path)) return true;
   const KeyInfo* key = FindKey(path);
-  return key != nullptr && (key->kind == KeyKind::kDouble || key->kind == KeyKind::kOptionalDouble);
+  return key != nullptr && key->rule.kind == ValueKind::kNumber;
 }
 
 bool IsFileName(std::string_view name) {

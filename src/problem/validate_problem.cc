@@ -5,11 +5,11 @@
 #include <limits>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/stored_values.h"
 #include "sixdof/math/table.h"
 #include "sixdof/problem/problem_schema.h"
 
@@ -25,14 +25,6 @@ constexpr std::string_view kWindTableRule =
 
 std::string Quote(std::string_view text) { return QuoteTomlString(text); }
 
-std::string FormatList(const std::vector<double>& values) {
-  std::string text = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    text += (i > 0 ? ", " : "") + FormatDouble(values[i]);
-  }
-  return text + "]";
-}
-
 bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
@@ -43,8 +35,7 @@ class Validator {
   explicit Validator(const ProblemSpec& spec) : spec_(spec) {}
 
   std::vector<InputIssue> Run() {
-    CheckFinite();
-    CheckAllowedStrings();
+    CheckStoredValues();
     CheckEarth();
     CheckAtmosphere();
     CheckWind();
@@ -103,37 +94,11 @@ class Validator {
 
   // --- registry-wide checks ---------------------------------------------------------------
 
-  /// No NaN or infinity in any number, optional number or array.
-  void CheckFinite() {
-    for (const KeyInfo& key : ProblemKeys()) {
-      std::visit([&](const auto* field) { CheckFiniteField(key, *field); }, key.const_field(spec_));
-    }
-  }
-  void CheckFiniteField(const KeyInfo& key, double value) {
-    if (!std::isfinite(value)) Fail(key.path, FormatDouble(value), "a finite number");
-  }
-  void CheckFiniteField(const KeyInfo& key, const std::optional<double>& value) {
-    if (value) CheckFiniteField(key, *value);
-  }
-  void CheckFiniteField(const KeyInfo& key, const std::vector<double>& values) {
-    const auto bad =
-        std::find_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); });
-    if (bad == values.end()) return;
-    Fail(key.path, FormatList(values),
-         "finite numbers; element " + std::to_string(bad - values.begin()) + " is " +
-             FormatDouble(*bad));
-  }
-  template <class T>
-  void CheckFiniteField(const KeyInfo&, const T&) {}
-
-  /// Strings restricted to a set (also for specs built in code rather than loaded).
-  void CheckAllowedStrings() {
-    for (const KeyInfo& key : ProblemKeys()) {
-      if (key.kind != KeyKind::kString || key.allowed.empty()) continue;
-      const std::string& value = *std::get<const std::string*>(key.const_field(spec_));
-      if (std::find(key.allowed.begin(), key.allowed.end(), value) == key.allowed.end()) {
-        Fail(key.path, Quote(value), DescribeExpected(key));
-      }
+  /// No NaN or infinity in any number, optional number or array; strings restricted to a set
+  /// (also for specs built in code rather than loaded).
+  void CheckStoredValues() {
+    for (StoredValueProblem& p : sixdof::CheckStoredValues(ProblemSchema(), &spec_)) {
+      Fail(p.path, std::move(p.value), std::move(p.expected));
     }
   }
 
@@ -205,7 +170,7 @@ class Validator {
     if (polar && cartesian) {
       const bool north = !w.north_mps_table.empty();
       Fail(north ? "wind.north_mps_table" : "wind.east_mps_table",
-           FormatList(north ? w.north_mps_table : w.east_mps_table),
+           FormatDoubleList(north ? w.north_mps_table : w.east_mps_table),
            "no north/east table together with speed/from-azimuth tables: " +
                std::string(kWindTableRule));
       return;
@@ -224,14 +189,14 @@ class Validator {
   /// At least two breakpoints, strictly increasing; names the first offending index.
   void CheckBreakpoints(const std::vector<double>& altitude) {
     if (altitude.size() < 2) {
-      Fail("wind.altitude_m", FormatList(altitude),
+      Fail("wind.altitude_m", FormatDoubleList(altitude),
            "at least 2 breakpoints for wind.model = \"table\"");
       return;
     }
     if (!AllFinite(altitude)) return;
     for (std::size_t i = 1; i < altitude.size(); ++i) {
       if (altitude[i] > altitude[i - 1]) continue;
-      Fail("wind.altitude_m", FormatList(altitude),
+      Fail("wind.altitude_m", FormatDoubleList(altitude),
            "strictly increasing breakpoints; element " + std::to_string(i) + " (" +
                FormatDouble(altitude[i]) + ") is not greater than element " +
                std::to_string(i - 1) + " (" + FormatDouble(altitude[i - 1]) + ")");
@@ -242,7 +207,7 @@ class Validator {
   void RequireTableLength(std::string_view path, const std::vector<double>& values) {
     const std::size_t n = spec_.wind.altitude_m.size();
     if (values.size() == n) return;
-    Fail(path, FormatList(values),
+    Fail(path, FormatDoubleList(values),
          std::to_string(n) + " values, one per wind.altitude_m breakpoint (" +
              std::string(kWindTableRule) + ")");
   }
@@ -250,7 +215,7 @@ class Validator {
   void CheckNonNegativeTable(std::string_view path, const std::vector<double>& values) {
     const auto bad = std::find_if(values.begin(), values.end(), [](double v) { return v < 0; });
     if (bad == values.end()) return;
-    Fail(path, FormatList(values),
+    Fail(path, FormatDoubleList(values),
          "values >= 0 (m/s); element " + std::to_string(bad - values.begin()) + " is " +
              FormatDouble(*bad));
   }
@@ -284,7 +249,7 @@ class Validator {
     const AeroSpec& a = spec_.aero;
     Positive("aero.reference_area_m2", a.reference_area_m2, "m^2");
     const KeyInfo* length = FindKey("aero.reference_length_m");
-    const bool used = length != nullptr && length->IsRequired(spec_);
+    const bool used = length != nullptr && length->IsRequired(&spec_);
     Require("aero.reference_length_m", a.reference_length_m,
             a.reference_length_m > 0.0 || (a.reference_length_m == 0.0 && !used),
             used ? "> 0 (m): a non-zero moment coefficient uses it (its axis has no reference "

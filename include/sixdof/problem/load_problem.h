@@ -6,7 +6,8 @@
 //
 // Every issue found is collected and thrown once, as one InputError whose InputIssues name
 // the file, line, key path, value as written and what was expected; there are no partial
-// results. The keys themselves come from the registry (problem/problem_schema.h).
+// results. The keys themselves come from the registry (problem/problem_schema.h), read by
+// the generic reader of input/schema_reader.h.
 
 #include <filesystem>
 #include <string>
@@ -16,6 +17,8 @@
 #include "sixdof/problem/problem_spec.h"
 
 namespace sixdof {
+
+struct InputNode;
 
 /// Reads and parses `file` (see ParseProblem). A file that cannot be read is an InputError.
 ProblemSpec LoadProblem(const std::filesystem::path& file,
@@ -33,5 +36,14 @@ ProblemSpec LoadProblem(const std::filesystem::path& file,
 /// set by an override). Throws InputError listing every issue.
 ProblemSpec ParseProblem(std::string_view toml_text, const std::string& source_name,
                          const std::vector<std::string>& set_overrides = {});
+
+/// Reads a problem from a table of an already parsed document (input/document.h): an inline
+/// problem of another file kind, the optimization file's [base] or a fit flight's
+/// [flight.base]. Line numbers are those of that file. `key_prefix` ("base.") makes the
+/// file's key paths in messages what the user wrote; --set entries and
+/// ProblemSpec::source_lines use the problem's own paths. Otherwise as ParseProblem.
+ProblemSpec ReadProblemTree(const InputNode& table, const std::string& source_name,
+                            const std::vector<std::string>& set_overrides,
+                            const std::string& key_prefix);
 
 }  // namespace sixdof

@@ -456,10 +456,10 @@ TEST(ProblemSchema, PathsAreUniqueAndGroupedBySectionInSpecOrder) {
 TEST(ProblemSchema, DefaultStringsAreAllowedValues) {
   const ProblemSpec spec;
   for (const KeyInfo& key : ProblemKeys()) {
-    if (key.kind != KeyKind::kString || key.allowed.empty()) continue;
-    const std::string& value = *std::get<const std::string*>(key.const_field(spec));
-    EXPECT_NE(std::find(key.allowed.begin(), key.allowed.end(), value), key.allowed.end())
-        << key.path;
+    const auto& allowed = key.rule.allowed;
+    if (key.rule.kind != ValueKind::kString || allowed.empty()) continue;
+    const std::string value = std::get<std::string>(key.get(&spec));
+    EXPECT_NE(std::find(allowed.begin(), allowed.end(), value), allowed.end()) << key.path;
   }
 }
 

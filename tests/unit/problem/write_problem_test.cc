@@ -75,7 +75,7 @@ TEST(WriteProblem, EverySectionInSpecOrderWithEveryKey) {
     const bool written =
         section.find("\n" + std::string(key.Name()) + " = ") != std::string::npos ||
         section.starts_with(std::string(key.Name()) + " = ");
-    EXPECT_EQ(written, key.kind != KeyKind::kOptionalDouble) << key.path;
+    EXPECT_EQ(written, !key.optional) << key.path;
   }
 }
 
@@ -154,29 +154,34 @@ ProblemSpec EveryKeySet() {
   for (const KeyInfo& key : ProblemKeys()) {
     ++i;
     const double number = AwkwardDoubles()[i % AwkwardDoubles().size()];
-    std::visit(
-        [&](auto* field) {
-          using T = std::remove_cvref_t<decltype(*field)>;
-          if constexpr (std::is_same_v<T, double>) {
-            // A value equal to the default would not show up as set: take another one.
-            *field = number == *field ? AwkwardDoubles()[(i + 1) % AwkwardDoubles().size()] : number;
-          } else if constexpr (std::is_same_v<T, std::optional<double>>) {
-            *field = number;
-          } else if constexpr (std::is_same_v<T, int>) {
-            *field = -7 - static_cast<int>(i);
-          } else if constexpr (std::is_same_v<T, long>) {
-            *field = std::numeric_limits<long>::max() - static_cast<long>(i);
-          } else if constexpr (std::is_same_v<T, bool>) {
-            *field = !*field;
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            *field = key.allowed.empty()
-                         ? "quote \" backslash \\ tab \t newline \n unicode \u00e9 ctrl \x01 #"
-                         : std::string(key.allowed.back());
-          } else {
-            *field = AwkwardDoubles();
-          }
-        },
-        key.field(spec));
+    const InputValue current = key.get(&spec);
+    InputValue value;
+    switch (key.rule.kind) {
+      case ValueKind::kNumber: {
+        // A value equal to the default would not show up as set: take another one.
+        const auto* old = std::get_if<double>(&current);
+        value = old != nullptr && *old == number
+                    ? AwkwardDoubles()[(i + 1) % AwkwardDoubles().size()]
+                    : number;
+        break;
+      }
+      case ValueKind::kInteger:
+        value = key.rule.integer_max == std::numeric_limits<std::int64_t>::max()
+                    ? std::int64_t{std::numeric_limits<long>::max() - static_cast<long>(i)}
+                    : std::int64_t{-7 - static_cast<int>(i)};
+        break;
+      case ValueKind::kBool:
+        value = !std::get<bool>(current);
+        break;
+      case ValueKind::kString:
+        value = key.rule.allowed.empty()
+                    ? "quote \" backslash \\ tab \t newline \n unicode \u00e9 ctrl \x01 #"
+                    : std::string(key.rule.allowed.back());
+        break;
+      default:
+        value = AwkwardDoubles();
+    }
+    EXPECT_EQ(key.set(&spec, value), "") << key.path;
   }
   return spec;
 }
@@ -185,7 +190,7 @@ TEST(WriteProblem, RoundTripWithEveryKeySet) {
   const ProblemSpec spec = EveryKeySet();
   // Every key is exercised (except strings with a single allowed value).
   std::size_t single_valued = 0;
-  for (const KeyInfo& key : ProblemKeys()) single_valued += key.allowed.size() == 1 ? 1 : 0;
+  for (const KeyInfo& key : ProblemKeys()) single_valued += key.rule.allowed.size() == 1 ? 1 : 0;
   EXPECT_EQ(DifferingKeys(spec, ProblemSpec()).size(), ProblemKeys().size() - single_valued);
   EXPECT_EQ(Join(RoundTripDifferences(spec)), "");
 }
@@ -197,7 +202,7 @@ TEST(WriteProblem, RoundTripOfRandomDoubles) {
     ProblemSpec spec = EveryKeySet();
     for (std::string_view path : paths) {
       const KeyInfo& key = *FindKey(path);
-      if (key.kind != KeyKind::kDouble && key.kind != KeyKind::kOptionalDouble) continue;
+      if (key.rule.kind != ValueKind::kNumber) continue;
       // Half raw bit patterns (any exponent), half ordinary magnitudes.
       const double value = round % 2 == 0
                                ? std::bit_cast<double>(random())

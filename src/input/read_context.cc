@@ -1,0 +1,38 @@
+#include "sixdof/input/read_context.h"
+
+namespace sixdof {
+
+const Origin* ReadContext::Find(std::string_view path) const {
+  const auto it = origins_.find(path);
+  return it == origins_.end() ? nullptr : &it->second;
+}
+
+std::string ReadScope::Path(std::string_view relative) const {
+  if (!relative.empty()) return prefix_ + std::string(relative);
+  return prefix_.ends_with('.') ? prefix_.substr(0, prefix_.size() - 1) : prefix_;
+}
+
+int ReadScope::LineOf(std::string_view relative) const {
+  const Origin* origin = Find(relative);
+  return origin != nullptr && origin->line > 0 ? origin->line : line_;
+}
+
+void ReadScope::Issue(std::string_view relative, std::string expected,
+                      std::optional<std::string> value) {
+  const Origin* origin = Find(relative);
+  std::string text = value ? std::move(*value) : (origin ? origin->text : std::string());
+  if (origin != nullptr && origin->line == 0) {
+    context_.AddIssue(InputIssue{"", "--set " + std::string(relative), 0, std::move(text),
+                                 std::move(expected)});
+    return;
+  }
+  IssueAt(LineOf(relative), relative, std::move(text), std::move(expected));
+}
+
+void ReadScope::IssueAt(int line, std::string_view relative, std::string value,
+                        std::string expected) {
+  context_.AddIssue(
+      InputIssue{context_.file(), Path(relative), line, std::move(value), std::move(expected)});
+}
+
+}  // namespace sixdof
