@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sixdof/input/nearest_name.h"
+#include "sixdof/input/value_text.h"
 
 namespace sixdof {
 namespace {
@@ -145,9 +146,9 @@ void ReadMembers(const Schema& schema, const InputNode& table, std::string_view 
 }
 
 std::string MissingArrayExpectation(const SchemaTable& table, std::string_view prefix) {
-  std::string text = "one or more " + table.Header(prefix) + " tables";
-  if (!table.items_doc.empty()) text += " " + std::string(table.items_doc);
-  return text + "; required";
+  const std::string space = table.items_doc.empty() ? "" : " ";
+  return Concat({"one or more ", table.Header(prefix), " tables", space, table.items_doc,
+                 "; required"});
 }
 
 }  // namespace
@@ -160,7 +161,7 @@ void FinishTable(const Schema& schema, void* object, ReadScope& scope) {
   for (const SchemaKey& key : schema.keys) {
     if (scope.Given(key.path) || !key.IsRequired(object)) continue;
     std::string expected = key.rule.Describe() + "; required";
-    if (!key.required.when.empty()) expected += " " + std::string(key.required.when);
+    if (!key.required.when.empty()) expected += Concat({" ", key.required.when});
     const std::string_view section = key.Section();
     const int line = section.empty() ? scope.line() : scope.LineOf(section);
     scope.IssueAt(line, key.path, "", std::move(expected));

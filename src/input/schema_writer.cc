@@ -32,7 +32,7 @@ std::vector<std::string_view> KeySections(const Schema& schema) {
 std::string OpenTableText(const SchemaTable& table, const void* object, std::string_view prefix) {
   const auto entries = table.entries(object);
   if (entries.empty()) return "";
-  std::string text = "\n" + table.Header(prefix) + "\n";
+  std::string text = Concat({"\n", table.Header(prefix), "\n"});
   for (const auto& [name, value] : entries) {
     text += FormatTomlKey(name) + " = " + FormatValue(value, table.value.kind) + "\n";
   }
@@ -46,13 +46,14 @@ std::string TableText(const SchemaTable& table, const void* object, std::string_
       if (table.write != nullptr) return table.write(object, table, prefix);
       const void* section = table.view(object, table);
       if (section == nullptr) return "";
-      return "\n" + table.Header(prefix) + "\n" + FormatSchemaTables(*table.schema, section, inner);
+      return Concat({"\n", table.Header(prefix), "\n",
+                     FormatSchemaTables(*table.schema, section, inner)});
     }
     case TableKind::kArray: {
       std::string text;
       for (std::size_t i = 0; i < table.size(object); ++i) {
-        text += "\n" + table.Header(prefix) + "\n" +
-                FormatSchemaTables(*table.schema, table.item(object, i), inner);
+        text += Concat({"\n", table.Header(prefix), "\n",
+                        FormatSchemaTables(*table.schema, table.item(object, i), inner)});
       }
       return text;
     }

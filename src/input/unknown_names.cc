@@ -6,6 +6,7 @@
 
 #include "sixdof/input/nearest_name.h"
 #include "sixdof/input/schema_reader.h"
+#include "sixdof/input/value_text.h"
 
 namespace sixdof {
 namespace {
@@ -21,7 +22,7 @@ std::string Display(const SchemaChild& child, std::string_view prefix, std::stri
     return in_list ? std::string(child.name) : std::string(prefix) + Join(parent, child.name);
   }
   if (child.table != nullptr) return child.table->Header(prefix);
-  return "[" + std::string(prefix) + Join(parent, child.name) + "]";
+  return Concat({"[", prefix, Join(parent, child.name), "]"});
 }
 
 /// A key anywhere in the schema named `name` ("gm_m3ps2" -> "earth.gm_m3ps2").

@@ -155,6 +155,7 @@ bool ValueCheck::Holds(double value) const {
 }
 
 std::string ValueRule::Describe() const {
+  if (!description.empty()) return std::string(description);
   bool finite = false, not_nan = false;
   std::optional<double> at_least, at_most;
   std::string comparisons;
@@ -174,7 +175,8 @@ std::string ValueRule::Describe() const {
   }
   const std::string number = finite ? "finite number" : "number";
   const std::string unit_text = unit.empty() ? "" : " (" + std::string(unit) + ")";
-  const std::string nan_text = not_nan && !finite ? " other than nan" : "";
+  // Any comparison excludes nan already.
+  const std::string nan_text = not_nan && !finite && comparisons.empty() ? " other than nan" : "";
   switch (kind) {
     case ValueKind::kNumber:
       return "a " + number + nan_text + comparisons + unit_text;
@@ -241,12 +243,6 @@ std::optional<std::string> ConvertNode(const InputNode& node, const ValueRule& r
   std::string detail;
   std::optional<InputValue> value = ConvertShape(node, rule, &detail);
   if (!value) return rule.Describe() + detail;
-  if (const auto* integer = std::get_if<std::int64_t>(&*value);
-      integer != nullptr && rule.kind == ValueKind::kInteger &&
-      (*integer < rule.integer_min || *integer > rule.integer_max)) {
-    return "an integer from " + std::to_string(rule.integer_min) + " to " +
-           std::to_string(rule.integer_max);
-  }
   if (const auto* text = std::get_if<std::string>(&*value);
       text != nullptr && !rule.allowed.empty() &&
       std::find(rule.allowed.begin(), rule.allowed.end(), *text) == rule.allowed.end()) {
@@ -256,6 +252,12 @@ std::optional<std::string> ConvertNode(const InputNode& node, const ValueRule& r
     for (const ValueCheck& check : rule.checks) {
       if (!check.Holds(number)) return rule.Describe();
     }
+  }
+  if (const auto* integer = std::get_if<std::int64_t>(&*value);
+      integer != nullptr && rule.kind == ValueKind::kInteger &&
+      (*integer < rule.integer_min || *integer > rule.integer_max)) {
+    return "an integer from " + std::to_string(rule.integer_min) + " to " +
+           std::to_string(rule.integer_max);
   }
   *out = std::move(*value);
   return std::nullopt;

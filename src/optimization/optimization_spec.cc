@@ -1,8 +1,19 @@
+// The optimization spec's helpers, and its registry: the schema of optimize.toml (data
+// tables of problems/optimize/FORMAT.md; the cross-field checks that need the base problem
+// are load_optimization.cc's).
+
 #include "sixdof/optimization/optimization_spec.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "sixdof/core/format_number.h"
+#include "sixdof/input/read_context.h"
+#include "sixdof/input/schema_builders.h"
+#include "sixdof/input/schema_writer.h"
+#include "sixdof/optimization/optimization_schema.h"
+#include "sixdof/problem/problem_schema.h"
 
 namespace sixdof {
 
@@ -42,6 +53,356 @@ void SetAlgorithm(OptimizationSpec& spec, const std::string& algorithm) {
   };
   for (ObjectiveTermSpec& t : spec.objective) apply(t.metric, t.smoothing_given);
   for (ConstraintSpec& c : spec.constraints) apply(c.metric, c.smoothing_given);
+}
+
+// ---------------------------------------------------------------------------------------
+// The registry.
+
+namespace {
+
+using namespace std::string_view_literals;
+
+constexpr std::array kGradients = {std::pair{"ad"sv, GradientMethod::kAutomatic},
+                                   std::pair{"central_difference"sv,
+                                             GradientMethod::kCentralDifference}};
+
+// --- metrics, shared by [[objective]] and [[constraints]] --------------------------------
+
+template <class Item>
+InputValue GetMetric(const void* item) {
+  return As<Item>(item).metric.name;
+}
+
+template <class Item>
+std::string SetMetric(void* item, const InputValue& value) {
+  std::string expected;
+  const std::optional<MetricSpec> parsed = ParseMetricName(std::get<std::string>(value), &expected);
+  if (!parsed) return expected;
+  MetricSpec& metric = As<Item>(item).metric;
+  metric.name = parsed->name;
+  metric.signal = parsed->signal;
+  metric.reduce = parsed->reduce;
+  return "";
+}
+
+template <class Item>
+InputValue GetSmoothing(const void* item) {
+  return std::string(ToString(As<Item>(item).metric.smoothing));
+}
+
+template <class Item>
+std::string SetSmoothing(void* item, const InputValue& value) {
+  const std::string& name = std::get<std::string>(value);
+  Item& it = As<Item>(item);
+  it.metric.smoothing = name == "softmax" ? PeakSmoothing::kSoftmax
+                        : name == "pnorm" ? PeakSmoothing::kPNorm
+                                          : PeakSmoothing::kNone;
+  it.smoothing_given = true;
+  return "";
+}
+
+template <class Item>
+std::vector<SchemaKey> MetricKeys() {
+  return {
+      CustomKey("metric", StringRule({}, "a metric name"),
+                "a named metric or <reduce>:<signal> (see Metrics)", &GetMetric<Item>,
+                &SetMetric<Item>)
+          .Require(kRequired),
+      Key<&Item::metric, &MetricSpec::start_time_s>("start_time_s", "s",
+                                                    "window: samples with t >= start_time_s")
+          .Check({NotNan()}),
+      Key<&Item::metric, &MetricSpec::end_time_s>("end_time_s", "s",
+                                                  "window: samples with t <= end_time_s")
+          .Check({NotNan()}),
+      Key<&Item::metric, &MetricSpec::min_altitude_m>("min_altitude_m", "m",
+                                                      "window: samples with h >= min_altitude_m")
+          .Check({NotNan()}),
+      Key<&Item::metric, &MetricSpec::max_altitude_m>("max_altitude_m", "m",
+                                                      "window: samples with h <= max_altitude_m")
+          .Check({NotNan()}),
+      CustomKey("smoothing", StringRule({"none", "softmax", "pnorm"}),
+                "max/min metrics: the smooth form of the peak", &GetSmoothing<Item>,
+                &SetSmoothing<Item>)
+          .DefaultDoc("`\"softmax\"` for gradient solvers, else `\"none\"`"),
+      Key<&Item::metric, &MetricSpec::smoothing_width>("smoothing_width", "",
+                                                       "softmax: relative width c")
+          .Check({Finite(), Greater(0.0)}),
+      Key<&Item::metric, &MetricSpec::p>("p", "", "pnorm exponent").Check({Finite(), AtLeast(1.0)}),
+  };
+}
+
+/// The checks of a metric's window and smoothing, after its table is read.
+template <class Item>
+void FinishMetric(Item& item, ReadScope& scope) {
+  item.line = scope.line();
+  const MetricSpec& m = item.metric;
+  if (m.start_time_s && m.end_time_s && !(*m.start_time_s < *m.end_time_s)) {
+    scope.Issue("end_time_s", "a number > start_time_s = " + FormatDouble(*m.start_time_s));
+  }
+  if (m.name.empty() || !item.smoothing_given) return;
+  const bool peak = m.reduce == MetricReduce::kMax || m.reduce == MetricReduce::kMin;
+  if (!peak && m.smoothing != PeakSmoothing::kNone) {
+    scope.Issue("smoothing", "\"none\": only max and min metrics have a smooth form");
+  }
+  if (m.reduce == MetricReduce::kMin && m.smoothing == PeakSmoothing::kPNorm) {
+    scope.Issue("smoothing", "\"none\" or \"softmax\": pnorm smooths maxima only");
+  }
+}
+
+// --- items -------------------------------------------------------------------------------
+
+const Schema& VariableSchema() {
+  static const Schema schema = [] {
+    using V = DesignVariableSpec;
+    Schema s;
+    s.name = "[[variables]] table";
+    s.defaults = &DefaultsOf<V>;
+    s.keys = {
+        Key<&V::path>("path", "",
+                      "a numeric scalar of the base problem: any --set path (aero.fin_cant_deg, "
+                      "initial.p_radps, aero.<table>.scale, aero.<table>.constant)")
+            .Require(kRequired),
+        Key<&V::initial>("initial", "", "initial value")
+            .Check({NotNan()})
+            .DefaultDoc("the base problem's value"),
+        Key<&V::lower>("lower", "", "lower bound (finite bounds: required by GN_* and multistart)")
+            .Check({NotNan()})
+            .DefaultDoc("none (-inf)"),
+        Key<&V::upper>("upper", "", "upper bound").Check({NotNan()}).DefaultDoc("none (inf)"),
+        Key<&V::scale>("scale", "", "the solver sees the variable divided by scale")
+            .Check({Finite(), Greater(0.0)})
+            .DefaultDoc("upper - lower, else max(abs(initial), 1)"),
+    };
+    s.finish = [](void* item, ReadScope& scope) { As<V>(item).line = scope.line(); };
+    return s;
+  }();
+  return schema;
+}
+
+const Schema& ObjectiveSchema() {
+  static const Schema schema = [] {
+    using T = ObjectiveTermSpec;
+    Schema s;
+    s.name = "[[objective]] table";
+    s.defaults = &DefaultsOf<T>;
+    s.keys = MetricKeys<T>();
+    s.keys.push_back(Key<&T::weight>("weight", "", "the term is weight * metric").Check({NotNan()}));
+    s.finish = [](void* item, ReadScope& scope) { FinishMetric(As<T>(item), scope); };
+    return s;
+  }();
+  return schema;
+}
+
+std::string SetEquals(void* item, const InputValue& value) {
+  ConstraintSpec& c = As<ConstraintSpec>(item);
+  c.lower = c.upper = std::get<double>(value);
+  return "";
+}
+
+void FinishConstraint(void* item, ReadScope& scope) {
+  ConstraintSpec& c = As<ConstraintSpec>(item);
+  FinishMetric(c, scope);
+  if (scope.Given("equals") && (scope.Given("lower") || scope.Given("upper"))) {
+    scope.Issue("equals", "either equals or lower/upper, not both");
+  } else if (!c.lower && !c.upper) {
+    scope.Issue("upper", "at least one of lower, upper, equals");
+  } else if (c.lower && c.upper && *c.lower > *c.upper) {
+    scope.Issue("upper", "a number >= lower = " + FormatDouble(*c.lower));
+  }
+}
+
+const Schema& ConstraintSchema() {
+  static const Schema schema = [] {
+    using C = ConstraintSpec;
+    ValueRule number;
+    number.checks = {NotNan()};
+    Schema s;
+    s.name = "[[constraints]] table";
+    s.defaults = &DefaultsOf<C>;
+    s.keys = MetricKeys<C>();
+    s.keys.push_back(Key<&C::lower>("lower", "", "lower bound of the metric").Check({NotNan()}));
+    s.keys.push_back(Key<&C::upper>("upper", "", "upper bound of the metric").Check({NotNan()}));
+    s.keys.push_back(CustomKey("equals", number, "lower = upper = equals (an equality)", nullptr,
+                               &SetEquals)
+                         .DefaultDoc("not set"));
+    s.keys.push_back(Key<&C::scale>("scale", "", "the solver sees metric / scale (and the bounds)")
+                         .Check({Finite(), Greater(0.0)}));
+    s.finish = &FinishConstraint;
+    return s;
+  }();
+  return schema;
+}
+
+// --- [optimization], [solver] --------------------------------------------------------------
+
+std::string SetProblemFile(void* spec, const InputValue& value) {
+  As<OptimizationSpec>(spec).base_source = std::get<std::string>(value);  // resolved on load
+  return "";
+}
+
+InputValue GetSense(const void* spec) {
+  return std::string(As<OptimizationSpec>(spec).maximize ? "maximize" : "minimize");
+}
+
+std::string SetSense(void* spec, const InputValue& value) {
+  As<OptimizationSpec>(spec).maximize = std::get<std::string>(value) == "maximize";
+  return "";
+}
+
+InputValue GetPolish(const void* spec) { return As<OptimizationSpec>(spec).solver.polish; }
+
+std::string SetPolish(void* spec, const InputValue& value) {
+  const std::string& polish = std::get<std::string>(value);
+  if (!polish.empty() && (!IsKnownAlgorithm(polish) || IsGlobalAlgorithm(polish))) {
+    return "\"\" or a local algorithm: ipopt, LD_SLSQP, LD_MMA, LN_COBYLA, LN_BOBYQA";
+  }
+  As<OptimizationSpec>(spec).solver.polish = polish;
+  return "";
+}
+
+std::vector<std::string_view> AlgorithmNames() {
+  std::vector<std::string_view> names;
+  for (const std::string& name : KnownAlgorithms()) names.push_back(name);
+  return names;
+}
+
+std::vector<SchemaKey> OptimizationKeys() {
+  using O = OptimizationSpec;
+  using S = SolverSpec;
+  return {
+      Key<&O::name>("optimization.name", "", "name of the optimization (outputs)")
+          .DefaultDoc("the file's folder name"),
+      Key<&O::description>("optimization.description", "", "free text"),
+      CustomKey("optimization.problem", StringRule({}, "a problem file"),
+                "the base problem file, relative to this file (or an inline [base])", nullptr,
+                &SetProblemFile)
+          .DefaultDoc("none"),
+      CustomKey("optimization.sense", StringRule({"minimize", "maximize"}),
+                "minimize or maximize the objective", &GetSense, &SetSense),
+      Key<&O::solver, &S::algorithm>("solver.algorithm", "", "the solver").Allow(AlgorithmNames()),
+      CustomKey("solver.polish", StringRule(), "a local algorithm run from a global result",
+                &GetPolish, &SetPolish),
+      EnumKey<&kGradients, &O::solver, &S::gradient>(
+          "solver.gradient", "forward-mode AD through Simulate<Jet>, or central differences"),
+      Key<&O::solver, &S::finite_difference_step>("solver.finite_difference_step", "",
+                                                  "central differences: h_i = step * scale_i")
+          .Check({Finite(), Greater(0.0)}),
+      Key<&O::solver, &S::max_iterations>("solver.max_iterations", "",
+                                          "Ipopt max_iter; NLopt maxeval unless max_evaluations")
+          .Check({AtLeast(0)}),
+      Key<&O::solver, &S::max_evaluations>(
+          "solver.max_evaluations", "", "NLopt maxeval (global algorithms: 200 per variable)")
+          .Check({AtLeast(1)}),
+      Key<&O::solver, &S::tolerance>("solver.tolerance", "",
+                                     "Ipopt tol (acceptable_tol 100 tol); NLopt ftol_rel, xtol_rel")
+          .Check({Finite(), Greater(0.0)}),
+      Key<&O::solver, &S::constraint_tolerance>(
+          "solver.constraint_tolerance", "",
+          "on the scaled constraints; also the feasibility test of the result")
+          .Check({Finite(), Greater(0.0)}),
+      Key<&O::solver, &S::multistart>("solver.multistart", "",
+                                      "starts: the initial point, then seeded uniform draws")
+          .Check({AtLeast(1)}),
+      Key<&O::solver, &S::seed>("solver.seed", "", "std::mt19937_64 seed of the draws")
+          .Check({AtLeast(0)}),
+  };
+}
+
+std::string SetSolverOption(void* spec, const std::string& name, const InputValue& value,
+                            int line) {
+  SolverOption option;
+  option.name = name;
+  option.line = line;
+  if (const auto* i = std::get_if<std::int64_t>(&value)) option.value = static_cast<long>(*i);
+  if (const auto* d = std::get_if<double>(&value)) option.value = *d;
+  if (const auto* s = std::get_if<std::string>(&value)) option.value = *s;
+  if (const auto* b = std::get_if<bool>(&value)) option.value = std::string(*b ? "yes" : "no");
+  As<OptimizationSpec>(spec).solver.options.push_back(std::move(option));
+  return "";
+}
+
+std::vector<std::pair<std::string, InputValue>> SolverOptionEntries(const void* spec) {
+  std::vector<std::pair<std::string, InputValue>> entries;
+  for (const SolverOption& o : As<OptimizationSpec>(spec).solver.options) {
+    InputValue value;
+    if (const auto* l = std::get_if<long>(&o.value)) value = std::int64_t{*l};
+    if (const auto* d = std::get_if<double>(&o.value)) value = *d;
+    if (const auto* s = std::get_if<std::string>(&o.value)) value = *s;
+    entries.emplace_back(o.name, std::move(value));
+  }
+  return entries;
+}
+
+SchemaTable SolverOptionsTable() {
+  SchemaTable table;
+  table.path = "solver.options";
+  table.kind = TableKind::kOpen;
+  table.doc = "passed to the solver by name (Ipopt: any option, typed as Ipopt registers it; "
+              "NLopt: ftol_rel, ftol_abs, xtol_rel, xtol_abs, maxeval, maxtime, stopval, "
+              "population, vector_storage, initial_step, seed, or an algorithm parameter)";
+  table.value.kind = ValueKind::kScalar;
+  table.set_entry = &SetSolverOption;
+  table.entries = &SolverOptionEntries;
+  return table;
+}
+
+SchemaTable BaseTable() {
+  SchemaTable table;
+  table.path = "base";
+  table.kind = TableKind::kSubtree;
+  table.doc = "an inline base problem: every section of a problem file under [base.*]";
+  table.schema = &ProblemSchema();
+  table.read = [](void*, const InputNode& node, ReadScope& scope) {
+    scope.context().Scratch<const InputNode*>("base") = &node;
+  };
+  table.write_subtree = [](const void* spec, std::string_view prefix) {
+    return FormatSchemaTables(ProblemSchema(), &As<OptimizationSpec>(spec).base, prefix);
+  };
+  table.same_subtree = [](const void* a, const void* b) {
+    return DifferingPaths(ProblemSchema(), &As<OptimizationSpec>(a).base,
+                          &As<OptimizationSpec>(b).base)
+        .empty();
+  };
+  return table;
+}
+
+Schema BuildOptimizationSchema() {
+  using O = OptimizationSpec;
+  Schema schema;
+  schema.name = "optimization";
+  schema.defaults = &DefaultsOf<O>;
+  schema.keys = OptimizationKeys();
+  SchemaTable variables = ArrayOf<&O::variables>("variables", VariableSchema(), "a design variable");
+  variables.min_items = 1;
+  variables.items_doc = "with path, lower, upper";
+  SchemaTable objective =
+      ArrayOf<&O::objective>("objective", ObjectiveSchema(), "a term of the objective");
+  objective.single_table = true;
+  objective.min_items = 1;
+  objective.items_doc = "with a metric";
+  schema.tables = {SolverOptionsTable(), std::move(variables), std::move(objective),
+                   ArrayOf<&O::constraints>("constraints", ConstraintSchema(), "a constraint"),
+                   BaseTable()};
+  return schema;
+}
+
+}  // namespace
+
+const Schema& OptimizationSchema() {
+  static const Schema schema = BuildOptimizationSchema();
+  return schema;
+}
+
+const InputNode* InlineBaseNode(ReadScope& scope) {
+  return scope.context().Scratch<const InputNode*>("base");
+}
+
+std::string FormatResolvedOptimization(const OptimizationSpec& spec) {
+  std::string text = FormatCommentLine(
+      "Resolved optimization: every key after defaults, --set and --algorithm; the base "
+      "problem inline.");
+  if (!spec.source_file.empty()) text += FormatCommentLine("Read from " + spec.source_file);
+  return text + FormatSchemaTables(OptimizationSchema(), &spec);
 }
 
 }  // namespace sixdof

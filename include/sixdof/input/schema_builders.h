@@ -267,6 +267,27 @@ SchemaTable SectionOf(std::string path, const Schema& schema, std::string_view d
   return table;
 }
 
+/// The spec struct behind an accessor's void*.
+template <class T>
+T& As(void* object) {
+  return *static_cast<T*>(object);
+}
+template <class T>
+const T& As(const void* object) {
+  return *static_cast<const T*>(object);
+}
+
+/// A string rule: `allowed` values (empty: any), and a description for messages ("a metric
+/// name") instead of "a string".
+inline ValueRule StringRule(std::vector<std::string_view> allowed = {},
+                            std::string_view description = "") {
+  ValueRule rule;
+  rule.kind = ValueKind::kString;
+  rule.allowed = std::move(allowed);
+  rule.description = description;
+  return rule;
+}
+
 /// Schema::defaults of a type: a static default-constructed object.
 template <class T>
 const void* DefaultsOf() {

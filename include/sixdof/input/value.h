@@ -58,6 +58,8 @@ struct ValueRule {
   std::vector<ValueCheck> checks;
   std::int64_t integer_min = INT64_MIN;  ///< kInteger: the member type's range
   std::int64_t integer_max = INT64_MAX;
+  /// Replaces the description from the kind ("a metric name", "a problem path").
+  std::string_view description;
 
   /// "a number (kg)", "a finite number > 0", "an integer from 0 to 1000000", `one of "a",
   /// "b"`, "an array of numbers (m)", ...

@@ -1,6 +1,7 @@
 #pragma once
 // TOML text of values, as the resolved copies and the messages write them.
 
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,10 @@ std::string FormatDouble(double value);
 
 /// TOML basic string with the necessary escapes: "a \"b\"\n" -> "\"a \\\"b\\\"\\n\"".
 std::string QuoteTomlString(std::string_view text);
+
+/// The parts joined: Concat({"[", prefix, path, "]"}). (Also sidesteps a false -Wrestrict of
+/// GCC 12 on "literal" + std::string temporaries.)
+std::string Concat(std::initializer_list<std::string_view> parts);
 
 /// `text` without leading and trailing blanks, tabs and line breaks.
 std::string_view TrimBlanks(std::string_view text);

@@ -120,10 +120,11 @@ TEST(LoadOptimizationTest, BadFilesNameLineKeyAndExpectation) {
   text.replace(text.find("[[objective]]\nmetric = \"range_m\"\n"), 32, "");
   EXPECT_TRUE(Has(Issues(text), "objective", 0, "required"));
 
-  // The base problem's own issues keep their lines in the optimization file.
+  // The base problem's own issues keep their lines in the optimization file, and name the
+  // key as written there.
   text = Good();
   text.replace(text.find("mass_kg = 14.59"), 15, "mass_kg = -1.0");
-  EXPECT_TRUE(Has(Issues(text), "vehicle.mass_kg", LineOf(text, "mass_kg = -1.0"), ""));
+  EXPECT_TRUE(Has(Issues(text), "base.vehicle.mass_kg", LineOf(text, "mass_kg = -1.0"), ""));
 }
 
 TEST(LoadOptimizationTest, SetUpChecksOfTheDesignProblem) {
