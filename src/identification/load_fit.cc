@@ -1,17 +1,21 @@
-// The fit-file reader (the identification layer's only toml++ user).
-
-#include <toml++/toml.h>
+// The fit file: its registry (the data tables of problems/fit/README.md's key tables), the
+// checks that need the flights' problems and measurements, and the resolved copy. Read by
+// the generic reader of input/schema_reader.h.
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <set>
 
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
-#include "sixdof/identification/fit_spec.h"
+#include "sixdof/identification/fit_schema.h"
+#include "sixdof/input/document.h"
+#include "sixdof/input/input_file.h"
+#include "sixdof/input/schema_builders.h"
+#include "sixdof/input/schema_reader.h"
+#include "sixdof/input/schema_writer.h"
 #include "sixdof/problem/build_scenario.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/problem_schema.h"
@@ -21,31 +25,213 @@
 namespace sixdof {
 namespace {
 
-const std::vector<std::string_view> kTopLevel = {"fit", "sigma", "flight", "parameter"};
-const std::vector<std::string_view> kFitKeys = {
-    "name", "description", "solver", "max_iterations", "function_tolerance",
-    "gradient_tolerance", "parameter_tolerance", "loss", "loss_scale", "sigma_iterations",
-    "threads"};
-const std::vector<std::string_view> kFlightKeys = {"name", "problem", "measurements", "sigma", "set"};
-const std::vector<std::string_view> kParameterKeys = {"path", "per_flight", "initial", "lower", "upper"};
+using namespace std::string_view_literals;
+using SigmaTable = std::map<std::string, double, std::less<>>;
 
-int LineOf(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
+/// One [[flight]] as written: the flight, its --set entries and its inline problem.
+struct FlightInput {
+  FitFlight flight;
+  std::vector<std::string> set;
+  const InputNode* base = nullptr;  ///< [flight.base.*], while reading
+};
 
-std::string Render(const toml::node& node) {
-  if (const auto* s = node.as_string()) return QuoteTomlString(s->get());
-  if (const auto* i = node.as_integer()) return std::to_string(i->get());
-  if (const auto* f = node.as_floating_point()) return FormatDouble(f->get());
-  if (const auto* b = node.as_boolean()) return b->get() ? "true" : "false";
-  if (node.is_array()) return "[...]";
-  if (node.is_table()) return "{...}";
-  return "(a date or time)";
+/// The fit file as written: FitSpec, with [sigma] and the flights as written.
+struct FitFileInput {
+  FitSpec spec;
+  SigmaTable sigma;
+  std::vector<FlightInput> flights;
+};
+
+constexpr std::array kSolvers = {std::pair{"levenberg_marquardt"sv, FitSolver::kLevenbergMarquardt},
+                                 std::pair{"dogleg"sv, FitSolver::kDogleg}};
+constexpr std::array kLosses = {std::pair{"none"sv, RobustLoss::kNone},
+                                std::pair{"huber"sv, RobustLoss::kHuber},
+                                std::pair{"cauchy"sv, RobustLoss::kCauchy}};
+
+// --- the registry ------------------------------------------------------------------------
+
+/// An open table of observable = sigma; `Table` gives the map inside the object.
+template <SigmaTable& (*Table)(void*), const SigmaTable& (*View)(const void*)>
+SchemaTable SigmaTableOf(std::string path, std::string_view doc) {
+  SchemaTable table;
+  table.path = std::move(path);
+  table.kind = TableKind::kOpen;
+  table.doc = doc;
+  table.value.checks = {Finite(), Greater(0.0)};
+  table.value.description = "a standard deviation > 0 in the column's unit";
+  table.names = &ObservableColumnNames;
+  table.names_doc = "an observable (a trajectory.csv column other than time_s and step_s)";
+  table.set_entry = [](void* object, const std::string& name, const InputValue& value, int) {
+    Table(object)[name] = std::get<double>(value);
+    return std::string();
+  };
+  table.entries = [](const void* object) {
+    std::vector<std::pair<std::string, InputValue>> entries;
+    for (const auto& [name, sigma] : View(object)) entries.emplace_back(name, sigma);
+    return entries;
+  };
+  return table;
 }
 
-std::optional<double> NumberOf(const toml::node& node) {
-  if (const auto* f = node.as_floating_point()) return f->get();
-  if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
-  return std::nullopt;
+SigmaTable& FileSigma(void* o) { return As<FitFileInput>(o).sigma; }
+const SigmaTable& FileSigmaView(const void* o) { return As<FitFileInput>(o).sigma; }
+SigmaTable& FlightSigma(void* o) { return As<FlightInput>(o).flight.sigma; }
+const SigmaTable& FlightSigmaView(const void* o) { return As<FlightInput>(o).flight.sigma; }
+
+SchemaTable FlightBaseTable() {
+  SchemaTable table;
+  table.path = "base";
+  table.kind = TableKind::kSubtree;
+  table.doc = "the flight's problem inline: every section of a problem file under [flight.base.*]";
+  table.schema = &ProblemSchema();
+  table.read = [](void* flight, const InputNode& node, ReadScope&) {
+    As<FlightInput>(flight).base = &node;
+  };
+  table.write_subtree = [](const void* flight, std::string_view prefix) {
+    return FormatSchemaTables(ProblemSchema(), &As<FlightInput>(flight).flight.problem, prefix);
+  };
+  table.same_subtree = [](const void* a, const void* b) {
+    return DifferingPaths(ProblemSchema(), &As<FlightInput>(a).flight.problem,
+                          &As<FlightInput>(b).flight.problem)
+        .empty();
+  };
+  return table;
 }
+
+bool NoInlineBase(const FlightInput& flight) { return flight.base == nullptr; }
+
+const Schema& FlightSchema() {
+  static const Schema schema = [] {
+    using F = FlightInput;
+    using FF = FitFlight;
+    Schema s;
+    s.name = "[[flight]] table";
+    s.defaults = &DefaultsOf<F>;
+    s.keys = {
+        Key<&F::flight, &FF::name>("name", "", "names the flight's output folder")
+            .DefaultDoc("flight_<n>"),
+        Key<&F::flight, &FF::problem_file>("problem", "", "its problem file, relative to this file")
+            .Describe("a problem file (TOML)")
+            .Require({&RequirementOf<F, &NoInlineBase>, "without an inline [flight.base]"})
+            .InputOnly(),
+        Key<&F::flight, &FF::measurements_file>("measurements", "",
+                                                "its measurement file (CSV), relative to this file")
+            .Describe("a measurement file (CSV)")
+            .Require(kRequired),
+        Key<&F::set>("set", "", "--set overrides of this flight's problem")
+            .Describe("an array of \"key.path=value\" strings (as --set)")
+            .DefaultDoc("none")
+            .InputOnly(),
+    };
+    s.tables = {SigmaTableOf<&FlightSigma, &FlightSigmaView>("sigma", "sigma per observable, "
+                                                                      "over [sigma]"),
+                FlightBaseTable()};
+    return s;
+  }();
+  return schema;
+}
+
+InputValue GetPaths(const void* p) { return As<FitParameter>(p).paths; }
+
+std::string SetPaths(void* object, const InputValue& value) {
+  FitParameter& p = As<FitParameter>(object);
+  p.paths = std::get<std::vector<std::string>>(value);
+  if (p.paths.empty()) return "at least one problem path";
+  p.path.clear();
+  for (const std::string& path : p.paths) p.path += (p.path.empty() ? "" : "=") + path;
+  return "";
+}
+
+void FinishParameter(void* object, ReadScope& scope) {
+  FitParameter& p = As<FitParameter>(object);
+  p.line = scope.line();
+  if (p.initial.size() > 1 && !p.per_flight) {
+    scope.Issue("initial", "a number, or (with per_flight = true) an array of numbers, one per flight");
+  }
+  if (p.lower && p.upper && !(*p.lower < *p.upper)) {
+    scope.Issue("upper", "an upper bound greater than lower = " + FormatDouble(*p.lower));
+  }
+}
+
+const Schema& ParameterSchema() {
+  static const Schema schema = [] {
+    using P = FitParameter;
+    ValueRule paths;
+    paths.kind = ValueKind::kStringOrList;
+    paths.description = "a problem path, or an array of paths that share one value";
+    Schema s;
+    s.name = "[[parameter]] table";
+    s.defaults = &DefaultsOf<P>;
+    s.keys = {
+        CustomKey("path", paths, "a real-valued problem path (as --set), or paths tied to one value",
+                  &GetPaths, &SetPaths)
+            .Require(kRequired),
+        Key<&P::per_flight>("per_flight", "", "one estimate per flight (e.g. initial states)"),
+        Key<&P::initial>("initial", "", "initial value; per flight: an array allowed")
+            .Kind(ValueKind::kNumberOrList)
+            .DefaultDoc("the problems' value"),
+        Key<&P::lower>("lower", "", "lower bound").Check({Finite()}),
+        Key<&P::upper>("upper", "", "upper bound").Check({Finite()}),
+    };
+    s.finish = &FinishParameter;
+    return s;
+  }();
+  return schema;
+}
+
+std::vector<SchemaKey> FitKeys() {
+  using I = FitFileInput;
+  using O = FitOptions;
+  const std::vector<ValueCheck> count = {AtLeast(0), AtMost(1000000)};
+  const std::vector<ValueCheck> positive = {Finite(), Greater(0.0)};
+  return {
+      Key<&I::spec, &FitSpec::name>("fit.name", "", "name of the fit (outputs)")
+          .DefaultDoc("the folder of a file named fit.toml, else its stem"),
+      Key<&I::spec, &FitSpec::description>("fit.description", "", "free text"),
+      EnumKey<&kSolvers, &I::spec, &FitSpec::options, &O::solver>(
+          "fit.solver", "Ceres' trust-region strategy"),
+      Key<&I::spec, &FitSpec::options, &O::max_iterations>(
+          "fit.max_iterations", "", "0: evaluate at the initial values only")
+          .Check(count),
+      Key<&I::spec, &FitSpec::options, &O::function_tolerance>(
+          "fit.function_tolerance", "", "Ceres: |delta cost| / cost, on the scaled variables")
+          .Check(positive),
+      Key<&I::spec, &FitSpec::options, &O::gradient_tolerance>(
+          "fit.gradient_tolerance", "", "Ceres: largest projected gradient component")
+          .Check(positive),
+      Key<&I::spec, &FitSpec::options, &O::parameter_tolerance>(
+          "fit.parameter_tolerance", "", "Ceres: |delta x| / (|x| + tol)")
+          .Check(positive),
+      EnumKey<&kLosses, &I::spec, &FitSpec::options, &O::loss>(
+          "fit.loss", "robust loss on each normalized residual"),
+      Key<&I::spec, &FitSpec::options, &O::loss_scale>("fit.loss_scale", "sigma",
+                                                        "the loss's scale a, in units of sigma")
+          .Check(positive),
+      Key<&I::spec, &FitSpec::options, &O::sigma_iterations>(
+          "fit.sigma_iterations", "", "solves at most when some sigma is estimated")
+          .Check({AtLeast(1), AtMost(1000000)}),
+      Key<&I::spec, &FitSpec::options, &O::num_threads>(
+          "fit.threads", "", "Ceres threads (1: bit-for-bit reproducible)")
+          .Check({AtLeast(1), AtMost(1000000)}),
+  };
+}
+
+Schema BuildFitSchema() {
+  using I = FitFileInput;
+  Schema schema;
+  schema.name = "fit";
+  schema.defaults = &DefaultsOf<I>;
+  schema.keys = FitKeys();
+  schema.tables = {
+      SigmaTableOf<&FileSigma, &FileSigmaView>("sigma", "sigma per observable"),
+      ArrayOf<&I::flights>("flight", FlightSchema(), "one flight")
+          .AtLeastOne("with problem and measurements"),
+      ArrayOf<&I::spec, &FitSpec::parameters>("parameter", ParameterSchema(), "one estimate")
+          .AtLeastOne("with a path")};
+  return schema;
+}
+
+// --- checks that need the flights -------------------------------------------------------
 
 bool IsRealScalarPath(std::string_view path) {
   if (IsTableScalarPath(path)) return true;
@@ -60,362 +246,200 @@ bool IsFileName(std::string_view name) {
   });
 }
 
-class FitReader {
- public:
-  FitReader(std::string source, std::filesystem::path base_dir)
-      : source_(std::move(source)), base_dir_(std::move(base_dir)) {
-    spec_.source_file = source_;
+void CheckTimes(const FitFlight& f) {
+  const double t0 = f.problem.initial.time_s;
+  const double t1 = f.problem.termination.time_s;
+  const MeasurementSet& m = f.measurements;
+  for (std::size_t r = 0; r < m.time_s.size(); ++r) {
+    if (m.time_s[r] < t0 || m.time_s[r] > t1) {
+      throw InputError(InputIssue{m.source, "time_s", m.lines[r], FormatNumber(m.time_s[r]),
+                                  "a time within the flight of " + f.problem_file + ", from " +
+                                      FormatNumber(t0) + " to " + FormatNumber(t1) + " s"});
+    }
   }
+}
 
-  FitSpec Read(std::string_view text) {
-    toml::table root;
+/// A flight's problem (its file or inline [flight.base]), validated, and its measurements.
+void LoadFlight(FlightInput& in, const std::filesystem::path& base_dir, ReadScope& item) {
+  FitFlight& f = in.flight;
+  const std::string& file = item.context().file();
+  if (in.base != nullptr) {
+    f.problem = ReadProblemTree(*in.base, file, in.set, item.Path("base."));
+    f.problem_file = file + " [" + item.Path("base") + "]";
+    ValidateProblemTree(f.problem, item.Path("base."));
+  } else {
+    f.problem = LoadProblem(base_dir / f.problem_file, in.set);
+    ValidateProblem(f.problem);
+  }
+  f.measurements = ReadMeasurements(base_dir / f.measurements_file);
+  CheckTimes(f);
+}
+
+/// Names, sigma tables ([sigma] under each flight's own), problems and measurements.
+void LoadFlights(FitFileInput& in, const std::filesystem::path& base_dir, ReadContext& context) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < in.flights.size(); ++i) {
+    ReadScope item = ItemScope(context, "flight", i);
+    FlightInput& flight = in.flights[i];
+    FitFlight& f = flight.flight;
+    if (!item.Given("name")) f.name = "flight_" + std::to_string(i + 1);
+    if (!IsFileName(f.name)) {
+      item.Issue("name", "a name of letters, digits, '_', '-' and '.' (it names an output folder)",
+                 QuoteTomlString(f.name));
+    } else if (!names.insert(f.name).second) {
+      item.Issue("name", "a name no other flight has", QuoteTomlString(f.name));
+    }
+    SigmaTable sigma = in.sigma;
+    for (const auto& [name, value] : f.sigma) sigma[name] = value;
+    f.sigma = std::move(sigma);
+    if (flight.base != nullptr && item.Given("problem")) {
+      item.Issue("problem", "either problem or an inline [flight.base] problem, not both");
+      continue;
+    }
+    if ((flight.base == nullptr && f.problem_file.empty()) || f.measurements_file.empty()) continue;
     try {
-      root = toml::parse(text, std::string_view(source_));
-    } catch (const toml::parse_error& e) {
-      Add(static_cast<int>(e.source().begin.line), "", "",
-          "valid TOML: " + std::string(e.description()) + " (column " +
-              std::to_string(e.source().begin.column) + ")");
-      Throw();
+      LoadFlight(flight, base_dir, item);
+    } catch (const InputError& e) {
+      for (const InputIssue& issue : e.issues()) context.AddIssue(issue);
+      continue;
     }
-    CheckKeys(root, "", kTopLevel);
-    if (const auto* fit = root.get("fit")) ReadFitSection(*fit);
-    if (const auto* sigma = root.get("sigma")) ReadSigma(*sigma, "sigma", &global_sigma_);
-    ReadFlights(root.get("flight"));
-    ReadParameters(root.get("parameter"));
-    if (issues_.empty()) CheckParameters();
-    Throw();
-    if (spec_.name.empty()) {
-      const std::filesystem::path p(source_);
-      spec_.name = p.filename() == "fit.toml" && p.has_parent_path() &&
-                           !p.parent_path().filename().empty()
-                       ? p.parent_path().filename().string()
-                       : p.stem().string();
-    }
-    return std::move(spec_);
+    in.spec.flights.push_back(std::move(f));
   }
+}
 
- private:
-  void Add(int line, std::string key, std::string value, std::string expected) {
-    issues_.push_back({source_, std::move(key), line, std::move(value), std::move(expected)});
-  }
-  void Throw() {
-    if (!issues_.empty()) throw InputError(std::move(issues_));
-  }
-
-  void CheckKeys(const toml::table& table, const std::string& prefix,
-                 const std::vector<std::string_view>& known) {
-    for (auto&& [key, node] : table) {
-      if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
-      std::string expected = "one of: ";
-      for (std::size_t i = 0; i < known.size(); ++i) expected += (i ? ", " : "") + std::string(known[i]);
-      if (const auto near = NearestName(key.str(), known)) expected += "; did you mean " + std::string(*near) + "?";
-      Add(static_cast<int>(key.source().begin.line), prefix + std::string(key.str()), Render(node), expected);
-    }
-  }
-
-  template <typename Fn>
-  void WithString(const toml::table& t, std::string_view key, const std::string& path,
-                  const std::vector<std::string_view>& allowed, Fn&& store) {
-    const toml::node* node = t.get(key);
-    if (node == nullptr) return;
-    const auto* s = node->as_string();
-    if (s == nullptr || (!allowed.empty() &&
-                         std::find(allowed.begin(), allowed.end(), s->get()) == allowed.end())) {
-      std::string expected = "a string";
-      if (!allowed.empty()) {
-        expected = "one of ";
-        for (std::size_t i = 0; i < allowed.size(); ++i) expected += (i ? ", \"" : "\"") + std::string(allowed[i]) + "\"";
-      }
-      Add(LineOf(*node), path, Render(*node), expected);
-      return;
-    }
-    store(s->get());
-  }
-
-  void WithNumber(const toml::table& t, std::string_view key, const std::string& path,
-                  bool positive, double* out) {
-    const toml::node* node = t.get(key);
-    if (node == nullptr) return;
-    const auto v = NumberOf(*node);
-    if (!v || !std::isfinite(*v) || (positive && !(*v > 0.0))) {
-      Add(LineOf(*node), path, Render(*node), positive ? "a number > 0" : "a finite number");
-      return;
-    }
-    *out = *v;
-  }
-
-  void WithInteger(const toml::table& t, std::string_view key, const std::string& path, int min,
-                   int* out) {
-    const toml::node* node = t.get(key);
-    if (node == nullptr) return;
-    const auto* i = node->as_integer();
-    if (i == nullptr || i->get() < min || i->get() > 1000000) {
-      Add(LineOf(*node), path, Render(*node), "an integer from " + std::to_string(min) + " to 1000000");
-      return;
-    }
-    *out = static_cast<int>(i->get());
-  }
-
-  void ReadFitSection(const toml::node& node) {
-    const auto* t = node.as_table();
-    if (t == nullptr) return Add(LineOf(node), "fit", Render(node), "a table [fit]");
-    CheckKeys(*t, "fit.", kFitKeys);
-    FitOptions& o = spec_.options;
-    WithString(*t, "name", "fit.name", {}, [&](const std::string& s) { spec_.name = s; });
-    WithString(*t, "description", "fit.description", {}, [&](const std::string& s) { spec_.description = s; });
-    WithString(*t, "solver", "fit.solver", {"levenberg_marquardt", "dogleg"}, [&](const std::string& s) {
-      o.solver = s == "dogleg" ? FitSolver::kDogleg : FitSolver::kLevenbergMarquardt;
-    });
-    WithString(*t, "loss", "fit.loss", {"none", "huber", "cauchy"}, [&](const std::string& s) {
-      o.loss = s == "huber" ? RobustLoss::kHuber : s == "cauchy" ? RobustLoss::kCauchy : RobustLoss::kNone;
-    });
-    WithInteger(*t, "max_iterations", "fit.max_iterations", 0, &o.max_iterations);
-    WithInteger(*t, "sigma_iterations", "fit.sigma_iterations", 1, &o.sigma_iterations);
-    WithInteger(*t, "threads", "fit.threads", 1, &o.num_threads);
-    WithNumber(*t, "function_tolerance", "fit.function_tolerance", true, &o.function_tolerance);
-    WithNumber(*t, "gradient_tolerance", "fit.gradient_tolerance", true, &o.gradient_tolerance);
-    WithNumber(*t, "parameter_tolerance", "fit.parameter_tolerance", true, &o.parameter_tolerance);
-    WithNumber(*t, "loss_scale", "fit.loss_scale", true, &o.loss_scale);
-  }
-
-  void ReadSigma(const toml::node& node, const std::string& path,
-                 std::map<std::string, double, std::less<>>* out) {
-    const auto* t = node.as_table();
-    if (t == nullptr) return Add(LineOf(node), path, Render(node), "a table of observable = sigma");
-    const std::vector<std::string_view> names = ObservableColumnNames();
-    for (auto&& [key, value] : *t) {
-      const std::string name(key.str());
-      const int line = static_cast<int>(key.source().begin.line);
-      if (!IsObservableColumn(name)) {
-        std::string expected = "an observable (a trajectory.csv column other than time_s and step_s)";
-        if (const auto near = NearestName(name, names)) expected += "; did you mean " + std::string(*near) + "?";
-        Add(line, path + "." + name, Render(value), expected);
-        continue;
-      }
-      const auto v = NumberOf(value);
-      if (!v || !std::isfinite(*v) || !(*v > 0.0)) {
-        Add(line, path + "." + name, Render(value), "a standard deviation > 0 in the column's unit");
-        continue;
-      }
-      (*out)[name] = *v;
-    }
-  }
-
-  void ReadFlights(const toml::node* node) {
-    const toml::array* flights = node ? node->as_array() : nullptr;
-    if (flights == nullptr || flights->empty() || !flights->is_array_of_tables()) {
-      Add(node ? LineOf(*node) : 0, "flight", node ? Render(*node) : "",
-          "one or more [[flight]] tables with problem and measurements");
-      return;
-    }
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < flights->size(); ++i) {
-      const toml::table& t = *flights->get(i)->as_table();
-      const int line = LineOf(t);
-      const std::string prefix = "flight[" + std::to_string(i) + "].";
-      CheckKeys(t, prefix, kFlightKeys);
-      FitFlight f;
-      f.name = "flight_" + std::to_string(i + 1);
-      WithString(t, "name", prefix + "name", {}, [&](const std::string& s) { f.name = s; });
-      if (!IsFileName(f.name)) {
-        Add(line, prefix + "name", QuoteTomlString(f.name), "a name of letters, digits, '_', '-' and '.' (it names an output folder)");
-      } else if (!names.insert(f.name).second) {
-        Add(line, prefix + "name", QuoteTomlString(f.name), "a name no other flight has");
-      }
-      WithString(t, "problem", prefix + "problem", {}, [&](const std::string& s) { f.problem_file = s; });
-      WithString(t, "measurements", prefix + "measurements", {}, [&](const std::string& s) { f.measurements_file = s; });
-      std::vector<std::string> overrides;
-      if (const toml::node* set = t.get("set")) {
-        const auto* a = set->as_array();
-        if (a == nullptr || !std::all_of(a->begin(), a->end(), [](const toml::node& n) { return n.is_string(); })) {
-          Add(LineOf(*set), prefix + "set", Render(*set), "an array of \"key.path=value\" strings (as --set)");
-        } else {
-          for (const toml::node& n : *a) overrides.push_back(n.as_string()->get());
+/// Real-valued problem paths, each in one [[parameter]] only.
+void CheckParameterPaths(const FitSpec& spec, ReadContext& context) {
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    ReadScope item = ItemScope(context, "parameter", i);
+    for (const std::string& path : spec.parameters[i].paths) {
+      if (!IsRealScalarPath(path)) {
+        std::string expected =
+            "a real-valued problem path (a [section] key, <table>.scale, <table>.constant or "
+            "<table>.values[k])";
+        if (const auto near = NearestName(path, NumericScalarPaths())) {
+          expected += "; did you mean " + std::string(*near) + "?";
         }
-      }
-      f.sigma = global_sigma_;
-      if (const toml::node* sigma = t.get("sigma")) ReadSigma(*sigma, prefix + "sigma", &f.sigma);
-      if (f.problem_file.empty()) Add(line, prefix + "problem", "", "a problem file (TOML); required");
-      if (f.measurements_file.empty()) Add(line, prefix + "measurements", "", "a measurement file (CSV); required");
-      if (f.problem_file.empty() || f.measurements_file.empty()) continue;
-      try {
-        f.problem = LoadProblem(base_dir_ / f.problem_file, overrides);
-        ValidateProblem(f.problem);
-        f.measurements = ReadMeasurements(base_dir_ / f.measurements_file);
-        CheckTimes(f);
-      } catch (const InputError& e) {
-        issues_.insert(issues_.end(), e.issues().begin(), e.issues().end());
-        continue;
-      }
-      spec_.flights.push_back(std::move(f));
-    }
-  }
-
-  void CheckTimes(const FitFlight& f) {
-    const double t0 = f.problem.initial.time_s;
-    const double t1 = f.problem.termination.time_s;
-    const MeasurementSet& m = f.measurements;
-    for (std::size_t r = 0; r < m.time_s.size(); ++r) {
-      if (m.time_s[r] < t0 || m.time_s[r] > t1) {
-        throw InputError(InputIssue{m.source, "time_s", m.lines[r], FormatNumber(m.time_s[r]),
-                                    "a time within the flight of " + f.problem_file + ", from " +
-                                        FormatNumber(t0) + " to " + FormatNumber(t1) + " s"});
+        item.Issue("path", expected, QuoteTomlString(path));
+      } else if (!seen.insert(path).second) {
+        item.Issue("path", "a path no other [[parameter]] has", QuoteTomlString(path));
       }
     }
   }
+}
 
-  void ReadParameters(const toml::node* node) {
-    const toml::array* parameters = node ? node->as_array() : nullptr;
-    if (parameters == nullptr || parameters->empty() || !parameters->is_array_of_tables()) {
-      Add(node ? LineOf(*node) : 0, "parameter", node ? Render(*node) : "",
-          "one or more [[parameter]] tables with a path");
+/// A parameter's initial values (from the problems where not given), within its bounds.
+void CheckInitialValues(FitParameter& p, const std::vector<FitFlight>& flights, ReadScope& item) {
+  const std::size_t n_flights = flights.size();
+  if (p.initial.size() > 1 && p.initial.size() != n_flights) {
+    item.Issue("initial", "one initial value per flight (" + std::to_string(n_flights) + ")",
+               std::to_string(p.initial.size()) + " values");
+    return;
+  }
+  if (p.initial.empty()) {
+    for (const FitFlight& f : flights) {
+      const auto v = GetScalar(f.problem, p.paths.front());
+      if (!v) {
+        item.Issue("initial", "an initial value (" + f.problem_file + " does not set " +
+                                  p.paths.front() + ")");
+        return;
+      }
+      p.initial.push_back(*v);
+    }
+    const bool differ = std::any_of(p.initial.begin(), p.initial.end(),
+                                    [&](double v) { return v != p.initial[0]; });
+    if (!p.per_flight && differ) {
+      item.Issue("initial", "an initial value: the flights' problems give different values of "
+                            "this shared parameter");
       return;
     }
-    std::set<std::string> paths;
-    for (std::size_t i = 0; i < parameters->size(); ++i) {
-      const toml::table& t = *parameters->get(i)->as_table();
-      const std::string prefix = "parameter[" + std::to_string(i) + "].";
-      CheckKeys(t, prefix, kParameterKeys);
-      FitParameter p;
-      p.line = LineOf(t);
-      const toml::node* path_node = t.get("path");
-      if (path_node != nullptr && path_node->is_string()) {
-        p.paths.push_back(path_node->as_string()->get());
-      } else if (const auto* a = path_node ? path_node->as_array() : nullptr) {
-        for (const toml::node& e : *a) {
-          if (e.is_string()) p.paths.push_back(e.as_string()->get());
-        }
-        if (p.paths.size() != a->size()) p.paths.clear();
-      }
-      if (p.paths.empty()) {
-        Add(path_node ? LineOf(*path_node) : p.line, prefix + "path", path_node ? Render(*path_node) : "",
-            "a numeric problem path such as \"aero.drag_coefficient\", or an array of paths that "
-            "share one value; required");
-        continue;
-      }
-      bool ok = true;
+    if (!p.per_flight) p.initial.resize(1);
+  }
+  for (double v : p.initial) {
+    if ((p.lower && v < *p.lower) || (p.upper && v > *p.upper)) {
+      item.Issue("initial", "an initial value within the bounds [" +
+                                (p.lower ? FormatDouble(*p.lower) : "-inf") + ", " +
+                                (p.upper ? FormatDouble(*p.upper) : "inf") + "]",
+                 FormatDouble(v));
+    }
+  }
+}
+
+/// Every problem uses every parameter that applies to it (a path it does not use would have
+/// no effect).
+void CheckParametersUsed(const FitSpec& spec, ReadContext& context) {
+  for (const FitFlight& f : spec.flights) {
+    const std::size_t i = static_cast<std::size_t>(&f - spec.flights.data());
+    ParameterSeeds<double> seeds;
+    std::map<std::string, std::size_t> owner;
+    for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
+      const FitParameter& p = spec.parameters[k];
       for (const std::string& path : p.paths) {
-        if (!IsRealScalarPath(path)) {
-          std::string expected = "a real-valued problem path (a [section] key, <table>.scale, "
-                                 "<table>.constant or <table>.values[k])";
-          const auto numeric = NumericScalarPaths();
-          if (const auto near = NearestName(path, numeric)) expected += "; did you mean " + std::string(*near) + "?";
-          Add(p.line, prefix + "path", QuoteTomlString(path), expected);
-          ok = false;
-        } else if (!paths.insert(path).second) {
-          Add(p.line, prefix + "path", QuoteTomlString(path), "a path no other [[parameter]] has");
-          ok = false;
-        }
-        p.path += (p.path.empty() ? "" : "=") + path;
+        seeds[path] = p.initial[p.initial.size() == 1 ? 0 : i];
+        owner[path] = k;
       }
-      if (!ok) continue;
-      if (const toml::node* n = t.get("per_flight")) {
-        if (const auto* b = n->as_boolean()) p.per_flight = b->get();
-        else Add(LineOf(*n), prefix + "per_flight", Render(*n), "true or false");
-      }
-      if (const toml::node* n = t.get("initial")) {
-        if (const auto v = NumberOf(*n)) {
-          p.initial = {*v};
-        } else if (const auto* a = n->as_array()) {
-          for (const toml::node& e : *a) {
-            const auto ev = NumberOf(e);
-            if (!ev) break;
-            p.initial.push_back(*ev);
-          }
-          if (p.initial.size() != a->size() || !p.per_flight) {
-            Add(LineOf(*n), prefix + "initial", Render(*n),
-                "a number, or (with per_flight = true) an array of numbers, one per flight");
-            p.initial.clear();
-          }
-        } else {
-          Add(LineOf(*n), prefix + "initial", Render(*n), "a number or an array of numbers");
-        }
-      }
-      double bound = 0.0;
-      if (t.get("lower")) {
-        WithNumber(t, "lower", prefix + "lower", false, &bound);
-        p.lower = bound;
-      }
-      if (t.get("upper")) {
-        WithNumber(t, "upper", prefix + "upper", false, &bound);
-        p.upper = bound;
-      }
-      if (p.lower && p.upper && !(*p.lower < *p.upper)) {
-        Add(p.line, prefix + "upper", FormatDouble(*p.upper), "an upper bound greater than lower = " + FormatDouble(*p.lower));
-      }
-      spec_.parameters.push_back(std::move(p));
     }
-  }
-
-  /// Initial values (from the problems where not given), bounds, and that every problem uses
-  /// every parameter that applies to it.
-  void CheckParameters() {
-    const std::size_t n_flights = spec_.flights.size();
-    for (FitParameter& p : spec_.parameters) {
-      const std::string key = "parameter " + p.path;
-      if (p.initial.size() > 1 && p.initial.size() != n_flights) {
-        Add(p.line, key + ".initial", std::to_string(p.initial.size()) + " values",
-            "one initial value per flight (" + std::to_string(n_flights) + ")");
-        continue;
-      }
-      if (p.initial.empty()) {
-        for (const FitFlight& f : spec_.flights) {
-          const auto v = GetScalar(f.problem, p.paths.front());
-          if (!v) {
-            Add(p.line, key + ".initial", "", "an initial value (" + f.problem_file + " does not set " + p.paths.front() + ")");
-            break;
-          }
-          p.initial.push_back(*v);
-        }
-        if (p.initial.size() != n_flights) continue;
-        if (!p.per_flight && std::any_of(p.initial.begin(), p.initial.end(), [&](double v) { return v != p.initial[0]; })) {
-          Add(p.line, key + ".initial", "", "an initial value: the flights' problems give different values of this shared parameter");
+    try {
+      (void)BuildScenario<double>(f.problem, seeds);
+    } catch (const InputError& e) {
+      for (const InputIssue& issue : e.issues()) {
+        const auto it = owner.find(issue.key_path);
+        if (it == owner.end()) {
+          context.AddIssue(issue);
           continue;
         }
-        if (!p.per_flight) p.initial.resize(1);
-      }
-      for (double v : p.initial) {
-        if ((p.lower && v < *p.lower) || (p.upper && v > *p.upper)) {
-          Add(p.line, key + ".initial", FormatDouble(v), "an initial value within the bounds [" +
-                  (p.lower ? FormatDouble(*p.lower) : "-inf") + ", " + (p.upper ? FormatDouble(*p.upper) : "inf") + "]");
-        }
-      }
-    }
-    if (!issues_.empty()) return;
-    for (std::size_t i = 0; i < n_flights; ++i) {
-      const FitFlight& f = spec_.flights[i];
-      ParameterSeeds<double> seeds;
-      std::map<std::string, int> lines;
-      for (const FitParameter& p : spec_.parameters) {
-        for (const std::string& path : p.paths) {
-          seeds[path] = p.initial[p.initial.size() == 1 ? 0 : i];
-          lines[path] = p.line;
-        }
-      }
-      try {
-        (void)BuildScenario<double>(f.problem, seeds);
-      } catch (const InputError& e) {
-        for (const InputIssue& issue : e.issues()) {
-          const auto it = lines.find(issue.key_path);
-          if (it == lines.end()) {
-            issues_.push_back(issue);
-          } else {
-            Add(it->second, "parameter " + issue.key_path, issue.value,
-                "a path that flight " + f.name + "'s problem (" + f.problem_file + ") uses: " + issue.expected);
-          }
-        }
+        ItemScope(context, "parameter", it->second)
+            .Issue("path", "a path that flight " + f.name + "'s problem (" + f.problem_file +
+                               ") uses: " + issue.expected,
+                   QuoteTomlString(issue.key_path));
       }
     }
   }
+}
 
-  std::string source_;
-  std::filesystem::path base_dir_;
-  FitSpec spec_;
-  std::map<std::string, double, std::less<>> global_sigma_;
-  std::vector<InputIssue> issues_;
-};
+std::string DefaultName(const std::string& source) {
+  const std::filesystem::path p(source);
+  return p.filename() == "fit.toml" && p.has_parent_path() && !p.parent_path().filename().empty()
+             ? p.parent_path().filename().string()
+             : p.stem().string();
+}
+
+/// The view FormatResolvedFit writes and DifferingFitPaths compares.
+FitFileInput Resolved(const FitSpec& spec) {
+  FitFileInput in;
+  in.spec = spec;
+  in.spec.flights.clear();
+  for (const FitFlight& f : spec.flights) {
+    FlightInput flight{f, {}, nullptr};
+    if (!f.measurements.source.empty()) {
+      flight.flight.measurements_file =
+          std::filesystem::absolute(f.measurements.source).lexically_normal().string();
+    }
+    in.flights.push_back(std::move(flight));
+  }
+  return in;
+}
 
 }  // namespace
+
+const Schema& FitSchema() {
+  static const Schema schema = BuildFitSchema();
+  return schema;
+}
+
+std::string FormatResolvedFit(const FitSpec& spec) {
+  std::string text = FormatCommentLine(
+      "Resolved fit: every key after defaults; each flight's problem inline (--set applied).");
+  if (!spec.source_file.empty()) text += FormatCommentLine("Read from " + spec.source_file);
+  const FitFileInput in = Resolved(spec);
+  return text + FormatSchemaTables(FitSchema(), &in);
+}
+
+std::vector<std::string> DifferingFitPaths(const FitSpec& a, const FitSpec& b) {
+  const FitFileInput x = Resolved(a);
+  const FitFileInput y = Resolved(b);
+  return DifferingPaths(FitSchema(), &x, &y);
+}
 
 const char* ToString(FitSolver solver) {
   return solver == FitSolver::kDogleg ? "dogleg" : "levenberg_marquardt";
@@ -434,20 +458,31 @@ std::string EstimateName(const FitParameter& parameter, const std::string& fligh
 }
 
 FitSpec LoadFitFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code error;
-  if (!in || std::filesystem::is_directory(file, error)) {
-    throw InputError(InputIssue{file.string(), "", 0, "",
-                                std::filesystem::exists(file, error) ? "a readable fit file (TOML)"
-                                                                     : "an existing fit file (TOML)"});
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ParseFitFile(text, file.string(), file.parent_path());
+  return ParseFitFile(ReadInputFile(file, "fit file"), file.string(), file.parent_path());
 }
 
 FitSpec ParseFitFile(std::string_view toml_text, const std::string& source_name,
                      const std::filesystem::path& base_dir) {
-  return FitReader(source_name, base_dir).Read(toml_text);
+  const InputDocument document = ParseInputDocument(toml_text, source_name);
+  if (document.syntax_issue) throw InputError(*document.syntax_issue);
+  FitFileInput in;
+  in.spec.source_file = source_name;
+  ReadContext context(source_name);
+  ReadScope scope(context, "", 0);
+  ReadTable(FitSchema(), document.root, &in, scope);
+  FinishTable(FitSchema(), &in, scope);
+  LoadFlights(in, base_dir, context);
+  CheckParameterPaths(in.spec, context);
+  if (context.issues().empty()) {
+    for (std::size_t i = 0; i < in.spec.parameters.size(); ++i) {
+      ReadScope item = ItemScope(context, "parameter", i);
+      CheckInitialValues(in.spec.parameters[i], in.spec.flights, item);
+    }
+  }
+  if (context.issues().empty()) CheckParametersUsed(in.spec, context);
+  ThrowIfIssues(context);
+  if (in.spec.name.empty()) in.spec.name = DefaultName(source_name);
+  return std::move(in.spec);
 }
 
 }  // namespace sixdof

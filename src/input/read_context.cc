@@ -1,5 +1,7 @@
 #include "sixdof/input/read_context.h"
 
+#include <algorithm>
+
 namespace sixdof {
 
 const Origin* ReadContext::Find(std::string_view path) const {
@@ -10,6 +12,22 @@ const Origin* ReadContext::Find(std::string_view path) const {
 std::string ReadScope::Path(std::string_view relative) const {
   if (!relative.empty()) return prefix_ + std::string(relative);
   return prefix_.ends_with('.') ? prefix_.substr(0, prefix_.size() - 1) : prefix_;
+}
+
+ReadScope ItemScope(ReadContext& context, std::string_view array, std::size_t index) {
+  const std::string path = std::string(array) + "[" + std::to_string(index + 1) + "]";
+  const Origin* origin = context.Find(path);
+  return ReadScope(context, path + ".", origin != nullptr ? origin->line : 0);
+}
+
+void ThrowIfIssues(ReadContext& context) {
+  std::vector<InputIssue>& issues = context.issues();
+  if (issues.empty()) return;
+  const auto located = [&](const InputIssue& i) { return i.file == context.file() && i.line > 0; };
+  const auto end = std::stable_partition(issues.begin(), issues.end(), located);
+  std::stable_sort(issues.begin(), end,
+                   [](const InputIssue& a, const InputIssue& b) { return a.line < b.line; });
+  throw InputError(std::move(issues));
 }
 
 int ReadScope::LineOf(std::string_view relative) const {

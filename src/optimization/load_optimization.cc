@@ -23,28 +23,6 @@
 namespace sixdof {
 namespace {
 
-/// Issues of the file in line order, then the others (--set, --algorithm, other files).
-[[noreturn]] void ThrowSorted(std::vector<InputIssue> issues, const std::string& file) {
-  std::stable_partition(issues.begin(), issues.end(),
-                        [&](const InputIssue& i) { return i.file == file && i.line > 0; });
-  const auto end = std::find_if(issues.begin(), issues.end(),
-                                [&](const InputIssue& i) { return i.file != file || i.line == 0; });
-  std::stable_sort(issues.begin(), end,
-                   [](const InputIssue& a, const InputIssue& b) { return a.line < b.line; });
-  throw InputError(std::move(issues));
-}
-
-/// Issues of an inline base problem in this file name its keys as written: "base.vehicle...".
-void AddBaseIssues(const InputError& error, bool inline_base, ReadScope& scope) {
-  for (InputIssue issue : error.issues()) {
-    if (inline_base && issue.file == scope.context().file() && !issue.key_path.empty() &&
-        !issue.key_path.starts_with("--set ") && !issue.key_path.starts_with("base.")) {
-      issue.key_path = "base." + issue.key_path;
-    }
-    scope.context().AddIssue(std::move(issue));
-  }
-}
-
 /// The base problem: a file (relative to the optimization file) or the inline [base], with
 /// the --set entries applied and validated. False when there is none.
 bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides,
@@ -70,9 +48,10 @@ bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides,
                     "the base problem: problem = \"file.toml\" or an inline [base] table; "
                     "required");
     }
-    if (base) ValidateProblem(*base);
+    if (base && file_given) ValidateProblem(*base);
+    if (base && !file_given) ValidateProblemTree(*base, "base.");
   } catch (const InputError& error) {
-    AddBaseIssues(error, inline_base != nullptr && !file_given, scope);
+    for (const InputIssue& issue : error.issues()) scope.context().AddIssue(issue);
     return false;
   }
   if (!base) return false;
@@ -174,11 +153,11 @@ OptimizationSpec ParseOptimization(const std::string& text, const std::string& s
   std::set<std::string> seen;
   for (std::size_t i = 0; i < spec.variables.size(); ++i) {
     DesignVariableSpec& v = spec.variables[i];
-    ReadScope item(context, "variables[" + std::to_string(i + 1) + "].", v.line);
+    ReadScope item = ItemScope(context, "variables", i);
     if (!v.path.empty()) CheckVariable(v, has_base ? &spec.base : nullptr, seen, item);
   }
   CheckBounds(spec, context);
-  if (!context.issues().empty()) ThrowSorted(std::move(context.issues()), source_name);
+  ThrowIfIssues(context);
   SetAlgorithm(spec, spec.solver.algorithm);
   return spec;
 }

@@ -372,17 +372,15 @@ Schema BuildOptimizationSchema() {
   schema.name = "optimization";
   schema.defaults = &DefaultsOf<O>;
   schema.keys = OptimizationKeys();
-  SchemaTable variables = ArrayOf<&O::variables>("variables", VariableSchema(), "a design variable");
-  variables.min_items = 1;
-  variables.items_doc = "with path, lower, upper";
-  SchemaTable objective =
-      ArrayOf<&O::objective>("objective", ObjectiveSchema(), "a term of the objective");
-  objective.single_table = true;
-  objective.min_items = 1;
-  objective.items_doc = "with a metric";
-  schema.tables = {SolverOptionsTable(), std::move(variables), std::move(objective),
-                   ArrayOf<&O::constraints>("constraints", ConstraintSchema(), "a constraint"),
-                   BaseTable()};
+  schema.tables = {
+      SolverOptionsTable(),
+      ArrayOf<&O::variables>("variables", VariableSchema(), "a design variable")
+          .AtLeastOne("with path, lower, upper"),
+      ArrayOf<&O::objective>("objective", ObjectiveSchema(), "a term of the objective")
+          .AtLeastOne("with a metric")
+          .OrSingleTable(),
+      ArrayOf<&O::constraints>("constraints", ConstraintSchema(), "a constraint"),
+      BaseTable()};
   return schema;
 }
 

@@ -382,4 +382,14 @@ void ValidateProblem(const ProblemSpec& spec) {
   if (!issues.empty()) throw InputError(std::move(issues));
 }
 
+void ValidateProblemTree(const ProblemSpec& spec, const std::string& key_prefix) {
+  std::vector<InputIssue> issues = Validator(spec).Run();
+  for (InputIssue& issue : issues) {
+    if (issue.file == spec.source_file && !issue.key_path.empty()) {
+      issue.key_path = key_prefix + issue.key_path;
+    }
+  }
+  if (!issues.empty()) throw InputError(std::move(issues));
+}
+
 }  // namespace sixdof

@@ -90,4 +90,12 @@ class ReadScope {
   int line_ = 0;
 };
 
+/// The scope of item `index` (0-based) of an array of tables ("variables[2]."), at the
+/// item's line as recorded while reading.
+ReadScope ItemScope(ReadContext& context, std::string_view array, std::size_t index);
+
+/// Throws the context's issues as one InputError, if there are any: those located in the file
+/// in line order, then the others (--set, flags, other files) in the order they were found.
+void ThrowIfIssues(ReadContext& context);
+
 }  // namespace sixdof

@@ -61,6 +61,14 @@ struct SchemaKey {
     default_doc = text;
     return std::move(*this);
   }
+  SchemaKey InputOnly() && {  ///< read, never written back (get = nullptr)
+    get = nullptr;
+    return std::move(*this);
+  }
+  SchemaKey Describe(std::string_view description) && {  ///< "a metric name" for messages
+    rule.description = description;
+    return std::move(*this);
+  }
   SchemaKey Kind(ValueKind kind) && {  ///< another shape for the member (kNumberGrid, ...)
     rule.kind = kind;
     return std::move(*this);
@@ -120,6 +128,17 @@ struct SchemaTable {
 
   /// "[path]" or "[[path]]", with a prefix ("base.").
   std::string Header(std::string_view prefix = "") const;
+
+  // Modifiers for registry tables: ArrayOf<...>(...).AtLeastOne("with a path").
+  SchemaTable AtLeastOne(std::string_view what_items_have) && {  ///< kArray: min_items = 1
+    min_items = 1;
+    items_doc = what_items_have;
+    return std::move(*this);
+  }
+  SchemaTable OrSingleTable() && {  ///< kArray: a single [path] table is also accepted
+    single_table = true;
+    return std::move(*this);
+  }
 };
 
 /// A name directly under a path of a schema: a key, a section or a table.

@@ -5,7 +5,8 @@
 // problem.resolved.toml writes every field back under that key. SI everywhere; a key that
 // is not SI names its unit.
 //
-// LoadProblem (problem/load_problem.h) is the only code that includes toml++.
+// LoadProblem (problem/load_problem.h) reads it through the registry (problem_schema.h); the
+// TOML parser itself is behind input/document.h.
 
 #include <map>
 #include <optional>

@@ -2,6 +2,8 @@
 // Physical and consistency checks of a ProblemSpec, after LoadProblem (which checks syntax,
 // names, types and required keys) and after any programmatic change (SetScalar).
 
+#include <string>
+
 #include "sixdof/problem/problem_spec.h"
 
 namespace sixdof {
@@ -24,5 +26,9 @@ namespace sixdof {
 /// speed of sound, temperature > 0); |latitude| <= 90 deg, altitude > -5000 m;
 /// orthogonality_iterations >= 0.
 void ValidateProblem(const ProblemSpec& spec);
+
+/// ValidateProblem for a problem read from a subtree of another file (ReadProblemTree): the
+/// issues located in that file name their keys with `key_prefix` ("base."), as written there.
+void ValidateProblemTree(const ProblemSpec& spec, const std::string& key_prefix);
 
 }  // namespace sixdof

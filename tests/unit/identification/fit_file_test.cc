@@ -78,13 +78,13 @@ TEST(FitFile, BadFitFilesAreNamedPrecisely) {
   std::string e = LoadIssues(FitFolder("fit_file_bad1",
       "[fit]\nsolvr = \"dogleg\"\n" + kFlight + "[[parameter]]\npath = \"aero.drag_coeficient\"\n"));
   EXPECT_NE(e.find("fit.toml:2: fit.solvr = \"dogleg\": expected one of:"), std::string::npos) << e;
-  EXPECT_NE(e.find("did you mean solver?"), std::string::npos) << e;
-  EXPECT_NE(e.find("fit.toml:6: parameter[0].path = \"aero.drag_coeficient\""), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean fit.solver?"), std::string::npos) << e;
+  EXPECT_NE(e.find("fit.toml:7: parameter[1].path = \"aero.drag_coeficient\""), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean aero.drag_coefficient?"), std::string::npos) << e;
 
   e = LoadIssues(FitFolder("fit_file_bad2", kFlight + "[[parameter]]\npath = \"aero.pitch_damping_per_rad\"\n"
                                                       "initial = 1.0\nlower = 2.0\n"));
-  EXPECT_NE(e.find("parameter aero.pitch_damping_per_rad.initial = 1.0: expected an initial value "
+  EXPECT_NE(e.find("fit.toml:6: parameter[1].initial = 1.0: expected an initial value "
                    "within the bounds [2.0, inf]"), std::string::npos) << e;
 
   // A parameter the problem does not use (the constant model has no cx table).
