@@ -6,7 +6,8 @@ include(GoogleTest)
 # with a message when it is absent.
 get_filename_component(SIXDOF_DEFAULT_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
-add_library(sixdof_test_support STATIC support/reference.cc support/csv_table.cc support/run_command.cc)
+add_library(sixdof_test_support STATIC support/reference.cc support/csv_table.cc support/run_command.cc
+  support/format_page_check.cc)
 target_include_directories(sixdof_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sixdof_test_support PUBLIC
   SIXDOF_DEFAULT_REFERENCE_DIR="${SIXDOF_DEFAULT_REFERENCE_DIR}"

@@ -109,7 +109,7 @@ const Schema& FlightSchema() {
     s.defaults = &DefaultsOf<F>;
     s.keys = {
         Key<&F::flight, &FF::name>("name", "", "names the flight's output folder")
-            .DefaultDoc("flight_<n>"),
+            .DefaultDoc("flight_N, N its position from 1"),
         Key<&F::flight, &FF::problem_file>("problem", "", "its problem file, relative to this file")
             .Describe("a problem file (TOML)")
             .Require({&RequirementOf<F, &NoInlineBase>, "without an inline [flight.base]"})

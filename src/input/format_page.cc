@@ -32,17 +32,23 @@ std::string DefaultCell(const SchemaKey& key, const Schema& schema) {
   return value.empty() ? "not set" : "`" + value + "`";
 }
 
+/// "| a | b |  |" -> "| a | b | |": one markdown table row.
+std::string Row(const std::vector<std::string>& cells) {
+  std::string row = "|";
+  for (const std::string& cell : cells) row += cell.empty() ? " |" : " " + Cell(cell) + " |";
+  return row + "\n";
+}
+
 std::string KeyRow(const SchemaKey& key, const Schema& schema) {
   const std::string type = key.rule.TypeName() + (key.optional ? ", optional" : "");
-  return "| `" + std::string(key.Name()) + "` | " + type + " | " + DefaultCell(key, schema) +
-         " | " + std::string(key.rule.unit) + " | " + Cell(key.doc) + " |\n";
+  return Row({"`" + std::string(key.Name()) + "`", type, DefaultCell(key, schema),
+              std::string(key.rule.unit), std::string(key.doc)});
 }
 
 std::string OpenRow(const SchemaTable& table) {
   std::string meaning(table.doc);
   if (!table.names_doc.empty()) meaning += "; each name: " + std::string(table.names_doc);
-  return "| *name* | " + table.value.TypeName() + " | | " + std::string(table.value.unit) +
-         " | " + Cell(meaning) + " |\n";
+  return Row({"*name*", table.value.TypeName(), "", std::string(table.value.unit), meaning});
 }
 
 /// Collects blocks: rows are appended to the block of that name (created on first use).

@@ -105,7 +105,7 @@ template <class Item>
 std::vector<SchemaKey> MetricKeys() {
   return {
       CustomKey("metric", StringRule({}, "a metric name"),
-                "a named metric or <reduce>:<signal> (see Metrics)", &GetMetric<Item>,
+                "a named metric or reduce:signal (see Metrics)", &GetMetric<Item>,
                 &SetMetric<Item>)
           .Require(kRequired),
       Key<&Item::metric, &MetricSpec::start_time_s>("start_time_s", "s",
@@ -160,7 +160,7 @@ const Schema& VariableSchema() {
     s.keys = {
         Key<&V::path>("path", "",
                       "a numeric scalar of the base problem: any --set path (aero.fin_cant_deg, "
-                      "initial.p_radps, aero.<table>.scale, aero.<table>.constant)")
+                      "initial.p_radps, aero.cx.scale, aero.cldelta.constant)")
             .Require(kRequired),
         Key<&V::initial>("initial", "", "initial value")
             .Check({NotNan()})
@@ -283,7 +283,7 @@ std::vector<SchemaKey> OptimizationKeys() {
       CustomKey("solver.polish", StringRule(), "a local algorithm run from a global result",
                 &GetPolish, &SetPolish),
       EnumKey<&kGradients, &O::solver, &S::gradient>(
-          "solver.gradient", "forward-mode AD through Simulate<Jet>, or central differences"),
+          "solver.gradient", "forward-mode AD (ad) or central differences of the simulation"),
       Key<&O::solver, &S::finite_difference_step>("solver.finite_difference_step", "",
                                                   "central differences: h_i = step * scale_i")
           .Check({Finite(), Greater(0.0)}),

@@ -28,7 +28,7 @@ Schema ItemSchema(const std::vector<std::string>& axes) {
           .Allow({"csv", "memtab"})
           .DefaultDoc("from the file name"),
       Key<&In::value_column>("value_column", "", "csv: the value column")
-          .DefaultDoc("the table's name (cx, ...)"),
+          .DefaultDoc("the section's last name (cx, ...)"),
       Key<&In::axes>("axes", "", "csv: the argument columns, a leading part of the arguments")
           .DefaultDoc("the leading arguments in the header"),
       Key<&In::interpolation>("interpolation", "",
@@ -53,7 +53,7 @@ Schema ItemSchema(const std::vector<std::string>& axes) {
     return Key<&In::altitude_m>(name, "m", "inline: altitude breakpoints");
   };
   for (const std::string& axis : axes) {
-    schema.keys.push_back(axis_key(axis).Kind(ValueKind::kNumberGrid).DefaultDoc("none"));
+    schema.keys.push_back(axis_key(axis).DefaultDoc("none"));
   }
   return schema;
 }

@@ -1,5 +1,5 @@
 // FormatResolvedProblem: every key, defaults filled, exact round trip through ParseProblem;
-// and problems/FORMAT.md documents every key of the registry.
+// and problems/FORMAT.md's key tables are those the registry generates.
 
 #include "sixdof/problem/write_problem.h"
 
@@ -22,6 +22,7 @@
 #include "sixdof/core/error.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/problem_schema.h"
+#include "support/format_page_check.h"
 #include "support/reference.h"
 
 namespace sixdof {
@@ -222,24 +223,8 @@ TEST(WriteProblem, OddSourceFileNameStaysAComment) {
 
 // --- documentation -----------------------------------------------------------------------
 
-TEST(WriteProblem, FormatDocumentListsEveryKey) {
-  const std::filesystem::path path = testing::SourceDir() / "problems" / "FORMAT.md";
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << path;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string doc = buffer.str();
-  for (std::string_view section : ProblemSections()) {
-    const std::string heading = "\n## [" + std::string(section) + "]";
-    const auto begin = doc.find(heading);
-    ASSERT_NE(begin, std::string::npos) << heading << " missing from " << path;
-    const auto end = doc.find("\n## ", begin + heading.size());
-    const std::string text = doc.substr(begin, end == std::string::npos ? end : end - begin);
-    for (std::string_view name : SectionKeyNames(section)) {
-      EXPECT_NE(text.find("| `" + std::string(name) + "` |"), std::string::npos)
-          << section << "." << name << " is not documented in " << path;
-    }
-  }
+TEST(FormatPage, ProblemFile) {
+  EXPECT_TRUE(testing::FormatPageMatches("problems/FORMAT.md", ProblemSchema()));
 }
 
 }  // namespace
