@@ -54,8 +54,19 @@ bool SchemaKey::IsRequired(const void* object) const {
   return required.applies != nullptr && required.applies(object);
 }
 
+std::string TomlPath(std::string_view display_path) {
+  std::string path;
+  bool in_index = false;
+  for (const char c : display_path) {
+    if (c == '[') in_index = true;
+    if (!in_index) path += c;
+    if (c == ']') in_index = false;
+  }
+  return path;
+}
+
 std::string SchemaTable::Header(std::string_view prefix) const {
-  const std::string name = std::string(prefix) + path;
+  const std::string name = TomlPath(prefix) + path;
   return kind == TableKind::kArray ? "[[" + name + "]]" : "[" + name + "]";
 }
 

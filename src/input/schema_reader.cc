@@ -72,7 +72,7 @@ void ReadArray(const SchemaTable& table, const InputMember& member, void* object
   } else {
     scope.IssueAt(member.line, table.path, node.text,
                   table.single_table
-                      ? "[" + base + "] or " + table.Header(scope.prefix()) + " tables"
+                      ? Concat({"[", TomlPath(base), "] or ", table.Header(scope.prefix()), " tables"})
                       : "an array of tables " + table.Header(scope.prefix()));
   }
 }
@@ -135,7 +135,9 @@ void ReadMembers(const Schema& schema, const InputNode& table, std::string_view 
     } else if (const SchemaTable* sub = schema.FindTable(path)) {
       ReadTableMember(*sub, member, object, scope);
     } else if (schema.IsSection(path)) {
-      if (!RequireTable(member, path, "a table [" + scope.Path(path) + "]", scope)) continue;
+      if (!RequireTable(member, path, Concat({"a table [", TomlPath(scope.Path(path)), "]"}), scope)) {
+        continue;
+      }
       scope.context().Record(scope.Path(path), {member.line, member.value.text});
       ReadMembers(schema, member.value, path, object, scope);
     } else {

@@ -105,6 +105,9 @@ class Converter {
     } else if (const auto* array = node.as_array()) {
       out.kind = NodeKind::kArray;
       for (const toml::node& element : *array) out.items.push_back(Convert(element, path, true));
+      const bool of_headers = !out.items.empty() && std::all_of(out.items.begin(), out.items.end(),
+          [](const InputNode& item) { return item.from_header; });
+      if (of_headers) out.text = "[[" + path + "]]";
     } else {
       Scalar(node, out);
     }

@@ -22,7 +22,7 @@ std::string Display(const SchemaChild& child, std::string_view prefix, std::stri
     return in_list ? std::string(child.name) : std::string(prefix) + Join(parent, child.name);
   }
   if (child.table != nullptr) return child.table->Header(prefix);
-  return Concat({"[", prefix, Join(parent, child.name), "]"});
+  return Concat({"[", TomlPath(prefix), Join(parent, child.name), "]"});
 }
 
 /// A key anywhere in the schema named `name` ("gm_m3ps2" -> "earth.gm_m3ps2").

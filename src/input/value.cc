@@ -167,7 +167,7 @@ std::string ValueRule::Describe() const {
     if (check.op == ValueCheck::Op::kGreater) comparisons += " > " + Bound(check.bound);
     if (check.op == ValueCheck::Op::kLess) comparisons += " < " + Bound(check.bound);
   }
-  if (kind == ValueKind::kInteger && at_least && at_most) {
+  if (at_least && at_most) {
     comparisons += " from " + Bound(*at_least) + " to " + Bound(*at_most);
   } else {
     if (at_least) comparisons += " >= " + Bound(*at_least);

@@ -112,6 +112,9 @@ class SectionCommit {
       for (InputIssue issue : error.issues()) {
         if (issue.file.empty()) issue.file = scope_.context().file();
         if (issue.line == 0) issue.line = scope_.line();
+        if (issue.key_path.starts_with(section_)) {  // as written in an inline [base.aero.cx]
+          issue.key_path = scope_.Path("") + issue.key_path.substr(section_.size());
+        }
         scope_.context().AddIssue(std::move(issue));
       }
     }

@@ -126,7 +126,8 @@ struct SchemaTable {
   std::string (*write_subtree)(const void* object, std::string_view prefix) = nullptr;
   bool (*same_subtree)(const void* a, const void* b) = nullptr;
 
-  /// "[path]" or "[[path]]", with a prefix ("base.").
+  /// "[path]" or "[[path]]", with a prefix ("base."; item indices "[2]" in it are dropped:
+  /// the header as TOML writes it).
   std::string Header(std::string_view prefix = "") const;
 
   // Modifiers for registry tables: ArrayOf<...>(...).AtLeastOne("with a path").
@@ -140,6 +141,9 @@ struct SchemaTable {
     return std::move(*this);
   }
 };
+
+/// A display path as a TOML path: "dispersion[2].point" -> "dispersion.point".
+std::string TomlPath(std::string_view display_path);
 
 /// A name directly under a path of a schema: a key, a section or a table.
 struct SchemaChild {
