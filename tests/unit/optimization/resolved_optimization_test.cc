@@ -54,8 +54,9 @@ TEST_P(ShippedOptimization, ResolvedCopyIsSelfContainedAndReadsBackTheSameSpec) 
   EXPECT_EQ(Join(DifferingPaths(OptimizationSchema(), &spec, &again)), "");
   EXPECT_EQ(Join(DifferingPaths(ProblemSchema(), &spec.base, &again.base)), "");
   EXPECT_EQ(again.base_source, "/nowhere/resolved.toml [base]");
-  EXPECT_EQ(FormatResolvedOptimization(again).substr(text.find('\n', text.find('\n') + 1)),
-            text.substr(text.find('\n', text.find('\n') + 1)));  // the same text but its header
+  // The same text again, but for the comment naming where it was read from.
+  const auto without_header = [](const std::string& s) { return s.substr(s.find("\n\n")); };
+  EXPECT_EQ(without_header(FormatResolvedOptimization(again)), without_header(text));
   // The comparison would see a changed bound, option or base key.
   OptimizationSpec other = again;
   other.variables.back().upper += 1.0;
