@@ -79,55 +79,35 @@ SigmaTable& FlightSigma(void* o) { return As<FlightInput>(o).flight.sigma; }
 const SigmaTable& FlightSigmaView(const void* o) { return As<FlightInput>(o).flight.sigma; }
 
 SchemaTable FlightBaseTable() {
-  SchemaTable table;
-  table.path = "base";
-  table.kind = TableKind::kSubtree;
-  table.doc = "the flight's problem inline: every section of a problem file under [flight.base.*]";
-  table.schema = &ProblemSchema();
-  table.read = [](void* flight, const InputNode& node, ReadScope&) {
-    As<FlightInput>(flight).base = &node;
-  };
-  table.write_subtree = [](const void* flight, std::string_view prefix) {
-    return FormatSchemaTables(ProblemSchema(), &As<FlightInput>(flight).flight.problem, prefix);
-  };
-  table.same_subtree = [](const void* a, const void* b) {
-    return DifferingPaths(ProblemSchema(), &As<FlightInput>(a).flight.problem,
-                          &As<FlightInput>(b).flight.problem)
-        .empty();
-  };
-  return table;
+  return SubtreeOf<&FlightInput::flight, &FitFlight::problem>(
+      "base", ProblemSchema(),
+      "the flight's problem inline: every section of a problem file under [flight.base.*]",
+      [](void* flight, const InputNode& node, ReadScope&) { As<FlightInput>(flight).base = &node; });
 }
 
 bool NoInlineBase(const FlightInput& flight) { return flight.base == nullptr; }
 
 const Schema& FlightSchema() {
-  static const Schema schema = [] {
-    using F = FlightInput;
-    using FF = FitFlight;
-    Schema s;
-    s.name = "[[flight]] table";
-    s.defaults = &DefaultsOf<F>;
-    s.keys = {
-        Key<&F::flight, &FF::name>("name", "", "names the flight's output folder")
-            .DefaultDoc("flight_N, N its position from 1"),
-        Key<&F::flight, &FF::problem_file>("problem", "", "its problem file, relative to this file")
-            .Describe("a problem file (TOML)")
-            .Require({&RequirementOf<F, &NoInlineBase>, "without an inline [flight.base]"})
-            .InputOnly(),
-        Key<&F::flight, &FF::measurements_file>("measurements", "",
-                                                "its measurement file (CSV), relative to this file")
-            .Describe("a measurement file (CSV)")
-            .Require(kRequired),
-        Key<&F::set>("set", "", "--set overrides of this flight's problem")
-            .Describe("an array of \"key.path=value\" strings (as --set)")
-            .DefaultDoc("none")
-            .InputOnly(),
-    };
-    s.tables = {SigmaTableOf<&FlightSigma, &FlightSigmaView>("sigma", "sigma per observable, "
-                                                                      "over [sigma]"),
-                FlightBaseTable()};
-    return s;
-  }();
+  using F = FlightInput;
+  using FF = FitFlight;
+  static const Schema schema = SchemaOf<F>(
+      "[[flight]] table",
+      {Key<&F::flight, &FF::name>("name", "", "names the flight's output folder")
+           .DefaultDoc("flight_N, N its position from 1"),
+       Key<&F::flight, &FF::problem_file>("problem", "", "its problem file, relative to this file")
+           .Describe("a problem file (TOML)")
+           .Require({&RequirementOf<F, &NoInlineBase>, "without an inline [flight.base]"})
+           .InputOnly(),
+       Key<&F::flight, &FF::measurements_file>("measurements", "",
+                                               "its measurement file (CSV), relative to this file")
+           .Describe("a measurement file (CSV)")
+           .Require(kRequired),
+       Key<&F::set>("set", "", "--set overrides of this flight's problem")
+           .Describe("an array of \"key.path=value\" strings (as --set)")
+           .DefaultDoc("none")
+           .InputOnly()},
+      {SigmaTableOf<&FlightSigma, &FlightSigmaView>("sigma", "sigma per observable, over [sigma]"),
+       FlightBaseTable()});
   return schema;
 }
 
@@ -154,27 +134,24 @@ void FinishParameter(void* object, ReadScope& scope) {
 }
 
 const Schema& ParameterSchema() {
+  using P = FitParameter;
   static const Schema schema = [] {
-    using P = FitParameter;
     ValueRule paths;
     paths.kind = ValueKind::kStringOrList;
     paths.description = "a problem path, or an array of paths that share one value";
-    Schema s;
-    s.name = "[[parameter]] table";
-    s.defaults = &DefaultsOf<P>;
-    s.keys = {
-        CustomKey("path", paths, "a real-valued problem path (as --set), or paths tied to one value",
-                  &GetPaths, &SetPaths)
-            .Require(kRequired),
-        Key<&P::per_flight>("per_flight", "", "one estimate per flight (e.g. initial states)"),
-        Key<&P::initial>("initial", "", "initial value; per flight: an array allowed")
-            .Kind(ValueKind::kNumberOrList)
-            .DefaultDoc("the problems' value"),
-        Key<&P::lower>("lower", "", "lower bound").Check({Finite()}),
-        Key<&P::upper>("upper", "", "upper bound").Check({Finite()}),
-    };
-    s.finish = &FinishParameter;
-    return s;
+    return SchemaOf<P>(
+        "[[parameter]] table",
+        {CustomKey("path", paths,
+                   "a real-valued problem path (as --set), or paths tied to one value", &GetPaths,
+                   &SetPaths)
+             .Require(kRequired),
+         Key<&P::per_flight>("per_flight", "", "one estimate per flight (e.g. initial states)"),
+         Key<&P::initial>("initial", "", "initial value; per flight: an array allowed")
+             .Kind(ValueKind::kNumberOrList)
+             .DefaultDoc("the problems' value"),
+         Key<&P::lower>("lower", "", "lower bound").Check({Finite()}),
+         Key<&P::upper>("upper", "", "upper bound").Check({Finite()})},
+        {}, &FinishParameter);
   }();
   return schema;
 }
@@ -218,17 +195,13 @@ std::vector<SchemaKey> FitKeys() {
 
 Schema BuildFitSchema() {
   using I = FitFileInput;
-  Schema schema;
-  schema.name = "fit";
-  schema.defaults = &DefaultsOf<I>;
-  schema.keys = FitKeys();
-  schema.tables = {
-      SigmaTableOf<&FileSigma, &FileSigmaView>("sigma", "sigma per observable"),
-      ArrayOf<&I::flights>("flight", FlightSchema(), "one flight")
-          .AtLeastOne("with problem and measurements"),
-      ArrayOf<&I::spec, &FitSpec::parameters>("parameter", ParameterSchema(), "one estimate")
-          .AtLeastOne("with a path")};
-  return schema;
+  return SchemaOf<I>(
+      "fit", FitKeys(),
+      {SigmaTableOf<&FileSigma, &FileSigmaView>("sigma", "sigma per observable"),
+       ArrayOf<&I::flights>("flight", FlightSchema(), "one flight")
+           .AtLeastOne("with problem and measurements"),
+       ArrayOf<&I::spec, &FitSpec::parameters>("parameter", ParameterSchema(), "one estimate")
+           .AtLeastOne("with a path")});
 }
 
 // --- checks that need the flights -------------------------------------------------------

@@ -60,7 +60,7 @@ std::string TableText(const SchemaTable& table, const void* object, std::string_
     case TableKind::kOpen:
       return OpenTableText(table, object, prefix);
     case TableKind::kSubtree:
-      return table.write_subtree(object, inner);
+      return FormatSchemaTables(*table.schema, table.view(object, table), inner);
   }
   return "";
 }
@@ -73,6 +73,7 @@ void DifferingTable(const SchemaTable& table, const void* a, const void* b,
                     const std::string& path, std::vector<std::string>& out) {
   const std::string inner = path + ".";
   switch (table.kind) {
+    case TableKind::kSubtree:
     case TableKind::kSection:
       if (table.same != nullptr) return Differ(path, !table.same(a, b, table), out);
       if (table.view(a, table) == nullptr || table.view(b, table) == nullptr) {
@@ -101,8 +102,6 @@ void DifferingTable(const SchemaTable& table, const void* a, const void* b,
       });
       return Differ(path, !same, out);
     }
-    case TableKind::kSubtree:
-      return Differ(path, table.same_subtree != nullptr && !table.same_subtree(a, b), out);
   }
 }
 

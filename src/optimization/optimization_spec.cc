@@ -152,43 +152,34 @@ void FinishMetric(Item& item, ReadScope& scope) {
 // --- items -------------------------------------------------------------------------------
 
 const Schema& VariableSchema() {
-  static const Schema schema = [] {
-    using V = DesignVariableSpec;
-    Schema s;
-    s.name = "[[variables]] table";
-    s.defaults = &DefaultsOf<V>;
-    s.keys = {
-        Key<&V::path>("path", "",
-                      "a numeric scalar of the base problem: any --set path (aero.fin_cant_deg, "
-                      "initial.p_radps, aero.cx.scale, aero.cldelta.constant)")
-            .Require(kRequired),
-        Key<&V::initial>("initial", "", "initial value")
-            .Check({NotNan()})
-            .DefaultDoc("the base problem's value"),
-        Key<&V::lower>("lower", "", "lower bound (finite bounds: required by GN_* and multistart)")
-            .Check({NotNan()})
-            .DefaultDoc("none (-inf)"),
-        Key<&V::upper>("upper", "", "upper bound").Check({NotNan()}).DefaultDoc("none (inf)"),
-        Key<&V::scale>("scale", "", "the solver sees the variable divided by scale")
-            .Check({Finite(), Greater(0.0)})
-            .DefaultDoc("upper - lower, else max(abs(initial), 1)"),
-    };
-    s.finish = [](void* item, ReadScope& scope) { As<V>(item).line = scope.line(); };
-    return s;
-  }();
+  using V = DesignVariableSpec;
+  static const Schema schema = SchemaOf<V>(
+      "[[variables]] table",
+      {Key<&V::path>("path", "",
+                     "a numeric scalar of the base problem: any --set path (aero.fin_cant_deg, "
+                     "initial.p_radps, aero.cx.scale, aero.cldelta.constant)")
+           .Require(kRequired),
+       Key<&V::initial>("initial", "", "initial value")
+           .Check({NotNan()})
+           .DefaultDoc("the base problem's value"),
+       Key<&V::lower>("lower", "", "lower bound (finite bounds: required by GN_* and multistart)")
+           .Check({NotNan()})
+           .DefaultDoc("none (-inf)"),
+       Key<&V::upper>("upper", "", "upper bound").Check({NotNan()}).DefaultDoc("none (inf)"),
+       Key<&V::scale>("scale", "", "the solver sees the variable divided by scale")
+           .Check({Finite(), Greater(0.0)})
+           .DefaultDoc("upper - lower, else max(abs(initial), 1)")},
+      {}, [](void* item, ReadScope& scope) { As<V>(item).line = scope.line(); });
   return schema;
 }
 
 const Schema& ObjectiveSchema() {
+  using T = ObjectiveTermSpec;
   static const Schema schema = [] {
-    using T = ObjectiveTermSpec;
-    Schema s;
-    s.name = "[[objective]] table";
-    s.defaults = &DefaultsOf<T>;
-    s.keys = MetricKeys<T>();
-    s.keys.push_back(Key<&T::weight>("weight", "", "the term is weight * metric").Check({NotNan()}));
-    s.finish = [](void* item, ReadScope& scope) { FinishMetric(As<T>(item), scope); };
-    return s;
+    std::vector<SchemaKey> keys = MetricKeys<T>();
+    keys.push_back(Key<&T::weight>("weight", "", "the term is weight * metric").Check({NotNan()}));
+    return SchemaOf<T>("[[objective]] table", std::move(keys), {},
+                       [](void* item, ReadScope& scope) { FinishMetric(As<T>(item), scope); });
   }();
   return schema;
 }
@@ -212,23 +203,19 @@ void FinishConstraint(void* item, ReadScope& scope) {
 }
 
 const Schema& ConstraintSchema() {
+  using C = ConstraintSpec;
   static const Schema schema = [] {
-    using C = ConstraintSpec;
     ValueRule number;
     number.checks = {NotNan()};
-    Schema s;
-    s.name = "[[constraints]] table";
-    s.defaults = &DefaultsOf<C>;
-    s.keys = MetricKeys<C>();
-    s.keys.push_back(Key<&C::lower>("lower", "", "lower bound of the metric").Check({NotNan()}));
-    s.keys.push_back(Key<&C::upper>("upper", "", "upper bound of the metric").Check({NotNan()}));
-    s.keys.push_back(CustomKey("equals", number, "lower = upper = equals (an equality)", nullptr,
-                               &SetEquals)
-                         .DefaultDoc("not set"));
-    s.keys.push_back(Key<&C::scale>("scale", "", "the solver sees metric / scale (and the bounds)")
-                         .Check({Finite(), Greater(0.0)}));
-    s.finish = &FinishConstraint;
-    return s;
+    std::vector<SchemaKey> keys = MetricKeys<C>();
+    keys.push_back(Key<&C::lower>("lower", "", "lower bound of the metric").Check({NotNan()}));
+    keys.push_back(Key<&C::upper>("upper", "", "upper bound of the metric").Check({NotNan()}));
+    keys.push_back(CustomKey("equals", number, "lower = upper = equals (an equality)", nullptr,
+                             &SetEquals)
+                       .DefaultDoc("not set"));
+    keys.push_back(Key<&C::scale>("scale", "", "the solver sees metric / scale (and the bounds)")
+                       .Check({Finite(), Greater(0.0)}));
+    return SchemaOf<C>("[[constraints]] table", std::move(keys), {}, &FinishConstraint);
   }();
   return schema;
 }
@@ -347,41 +334,24 @@ SchemaTable SolverOptionsTable() {
 }
 
 SchemaTable BaseTable() {
-  SchemaTable table;
-  table.path = "base";
-  table.kind = TableKind::kSubtree;
-  table.doc = "an inline base problem: every section of a problem file under [base.*]";
-  table.schema = &ProblemSchema();
-  table.read = [](void*, const InputNode& node, ReadScope& scope) {
-    scope.context().Scratch<const InputNode*>("base") = &node;
-  };
-  table.write_subtree = [](const void* spec, std::string_view prefix) {
-    return FormatSchemaTables(ProblemSchema(), &As<OptimizationSpec>(spec).base, prefix);
-  };
-  table.same_subtree = [](const void* a, const void* b) {
-    return DifferingPaths(ProblemSchema(), &As<OptimizationSpec>(a).base,
-                          &As<OptimizationSpec>(b).base)
-        .empty();
-  };
-  return table;
+  return SubtreeOf<&OptimizationSpec::base>(
+      "base", ProblemSchema(), "an inline base problem: every section of a problem file under [base.*]",
+      [](void*, const InputNode& node, ReadScope& scope) {
+        scope.context().Scratch<const InputNode*>("base") = &node;  // read by LoadOptimization
+      });
 }
 
 Schema BuildOptimizationSchema() {
   using O = OptimizationSpec;
-  Schema schema;
-  schema.name = "optimization";
-  schema.defaults = &DefaultsOf<O>;
-  schema.keys = OptimizationKeys();
-  schema.tables = {
-      SolverOptionsTable(),
-      ArrayOf<&O::variables>("variables", VariableSchema(), "a design variable")
-          .AtLeastOne("with path, lower, upper"),
-      ArrayOf<&O::objective>("objective", ObjectiveSchema(), "a term of the objective")
-          .AtLeastOne("with a metric")
-          .OrSingleTable(),
-      ArrayOf<&O::constraints>("constraints", ConstraintSchema(), "a constraint"),
-      BaseTable()};
-  return schema;
+  return SchemaOf<O>(
+      "optimization", OptimizationKeys(),
+      {SolverOptionsTable(),
+       ArrayOf<&O::variables>("variables", VariableSchema(), "a design variable")
+           .AtLeastOne("with path, lower, upper"),
+       ArrayOf<&O::objective>("objective", ObjectiveSchema(), "a term of the objective")
+           .AtLeastOne("with a metric")
+           .OrSingleTable(),
+       ArrayOf<&O::constraints>("constraints", ConstraintSchema(), "a constraint"), BaseTable()});
 }
 
 }  // namespace

@@ -45,20 +45,11 @@ void FinishProblem(void* object, ReadScope& scope) {
       std::filesystem::path(scope.context().file()).stem().string();
 }
 
-Schema BuildSchema() {
-  Schema schema;
-  schema.name = "problem";
-  schema.keys = ProblemRegistryKeys();
-  schema.tables = ProblemTableSections();
-  schema.finish = &FinishProblem;
-  schema.defaults = &DefaultsOf<ProblemSpec>;
-  return schema;
-}
-
 }  // namespace
 
 const Schema& ProblemSchema() {
-  static const Schema schema = BuildSchema();
+  static const Schema schema = SchemaOf<ProblemSpec>("problem", ProblemRegistryKeys(),
+                                                     ProblemTableSections(), &FinishProblem);
   return schema;
 }
 

@@ -18,9 +18,7 @@ using In = TableSectionInput;
 
 /// The keys of a table section whose arguments are `axes` (a prefix is used).
 Schema ItemSchema(const std::vector<std::string>& axes) {
-  Schema schema;
-  schema.name = "table section";
-  schema.defaults = &DefaultsOf<In>;
+  Schema schema = SchemaOf<In>("table section", {});
   schema.keys = {
       Key<&In::file>("file", "", "a CSV or MEMTAB file, relative to the problem file")
           .DefaultDoc("none"),

@@ -93,12 +93,13 @@ struct SchemaTable {
   TableKind kind = TableKind::kSection;
   std::string_view doc;       ///< one line
   std::string_view doc_name;  ///< its FORMAT block; "" = path (tables sharing keys share one)
-  const Schema* schema = nullptr;  ///< kSection, kArray: keys of one table; kSubtree: for docs
+  const Schema* schema = nullptr;  ///< kSection, kArray: keys of one table; kSubtree: the other kind's
 
   // kSection: where its keys go and come from.
   void* (*open)(void* object, const SchemaTable& table, ReadScope& scope) = nullptr;
   void (*close)(void* object, const SchemaTable& table, ReadScope& scope) = nullptr;  ///< optional
-  /// The object to write from, nullptr when absent; or `write` for a custom text.
+  /// kSection, kSubtree: the object to write from and compare, nullptr when absent; or (a
+  /// section) `write` for a custom text.
   const void* (*view)(const void* object, const SchemaTable& table) = nullptr;
   std::string (*write)(const void* object, const SchemaTable& table,
                        std::string_view prefix) = nullptr;
@@ -121,10 +122,9 @@ struct SchemaTable {
                            int line) = nullptr;
   std::vector<std::pair<std::string, InputValue>> (*entries)(const void* object) = nullptr;
 
-  // kSubtree
+  // kSubtree: `read` gets the subtree's table (to read it with `schema`, now or later);
+  // it is written and compared through `schema` and `view`.
   void (*read)(void* object, const InputNode& node, ReadScope& scope) = nullptr;
-  std::string (*write_subtree)(const void* object, std::string_view prefix) = nullptr;
-  bool (*same_subtree)(const void* a, const void* b) = nullptr;
 
   /// "[path]" or "[[path]]", with a prefix ("base."; item indices "[2]" in it are dropped:
   /// the header as TOML writes it).

@@ -288,11 +288,36 @@ inline ValueRule StringRule(std::vector<std::string_view> allowed = {},
   return rule;
 }
 
+/// A subtree [path.*] of another file kind (`schema`) held by a member: written and compared
+/// through that schema; `read` gets its table (to read it now, or keep it for the loader).
+template <auto... kChain>
+SchemaTable SubtreeOf(std::string path, const Schema& schema, std::string_view doc,
+                      void (*read)(void*, const InputNode&, ReadScope&)) {
+  SchemaTable table = schema_detail::TableOf(std::move(path), TableKind::kSubtree, schema, doc);
+  table.view = &schema_detail::ViewMember<kChain...>;
+  table.read = read;
+  return table;
+}
+
 /// Schema::defaults of a type: a static default-constructed object.
 template <class T>
 const void* DefaultsOf() {
   static const T value{};
   return &value;
+}
+
+/// A schema for objects of type T (its defaults a default-constructed T).
+template <class T>
+Schema SchemaOf(std::string_view name, std::vector<SchemaKey> keys,
+                std::vector<SchemaTable> tables = {},
+                void (*finish)(void*, ReadScope&) = nullptr) {
+  Schema schema;
+  schema.name = name;
+  schema.keys = std::move(keys);
+  schema.tables = std::move(tables);
+  schema.finish = finish;
+  schema.defaults = &DefaultsOf<T>;
+  return schema;
 }
 
 /// A Requirement predicate from a typed one.

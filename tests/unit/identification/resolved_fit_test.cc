@@ -12,6 +12,7 @@
 #include "sixdof/identification/fit_schema.h"
 #include "sixdof/input/schema_writer.h"
 #include "sixdof/problem/problem_schema.h"
+#include "support/input_messages.h"
 #include "support/reference.h"
 #include "support/run_command.h"
 
@@ -20,11 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string text;
-  for (const std::string& item : items) text += item + " ";
-  return text;
-}
 
 bool SameMeasurements(const MeasurementSet& a, const MeasurementSet& b) {
   const auto same = [](const std::vector<double>& x, const std::vector<double>& y) {
@@ -52,10 +48,10 @@ TEST_P(ShippedFit, ResolvedCopyReadsBackTheSameSpec) {
   // Read from elsewhere: the measurement files are named by absolute path.
   const fs::path elsewhere = FreshTempDir("resolved_fit");
   const FitSpec again = ParseFitFile(text, (elsewhere / "fit.resolved.toml").string(), elsewhere);
-  EXPECT_EQ(Join(DifferingFitPaths(spec, again)), "");
+  EXPECT_EQ(JoinItems(DifferingFitPaths(spec, again)), "");
   ASSERT_EQ(again.flights.size(), spec.flights.size());
   for (std::size_t i = 0; i < spec.flights.size(); ++i) {
-    EXPECT_EQ(Join(DifferingPaths(ProblemSchema(), &spec.flights[i].problem,
+    EXPECT_EQ(JoinItems(DifferingPaths(ProblemSchema(), &spec.flights[i].problem,
                                   &again.flights[i].problem)),
               "");
     EXPECT_TRUE(SameMeasurements(spec.flights[i].measurements, again.flights[i].measurements));
@@ -69,7 +65,7 @@ TEST_P(ShippedFit, ResolvedCopyReadsBackTheSameSpec) {
   other.options.loss_scale += 1.0;
   other.flights.front().sigma.begin()->second *= 2.0;
   other.flights.front().problem.vehicle.mass_kg *= 2.0;
-  EXPECT_EQ(Join(DifferingFitPaths(spec, other)), "fit.loss_scale flight[1].sigma flight[1].base ");
+  EXPECT_EQ(JoinItems(DifferingFitPaths(spec, other)), "fit.loss_scale flight[1].sigma flight[1].base.vehicle.mass_kg ");
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ShippedFit, ::testing::Values("spark_range", "gps_coast"));
@@ -111,11 +107,8 @@ const std::string kInlineFlight =
     "[[parameter]]\n"                  // 16
     "path = \"aero.drag_coefficient\"\n";  // 17
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+std::string Replace(const std::string& text, const std::string& from, const std::string& to) {
+  return ReplaceFirst(text, from, to);
 }
 
 TEST(FitFileSchema, InlineFlightProblemKeepsItsLines) {

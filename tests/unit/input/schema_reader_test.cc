@@ -17,6 +17,7 @@
 #include "sixdof/input/schema_builders.h"
 #include "sixdof/input/schema_reader.h"
 #include "sixdof/input/schema_writer.h"
+#include "support/input_messages.h"
 
 namespace sixdof {
 namespace {
@@ -57,89 +58,63 @@ constexpr std::array kDistributions = {std::pair{"normal"sv, Distribution::kNorm
                                        std::pair{"table"sv, Distribution::kTable}};
 
 const Schema& PointSchema() {
-  static const Schema schema = [] {
-    Schema s;
-    s.name = "[[dispersion.point]] table";
-    s.defaults = &DefaultsOf<PointSpec>;
-    s.keys = {Key<&PointSpec::value>("value", "", "a tabulated value").Require(kRequired),
-              Key<&PointSpec::weight>("weight", "", "its weight").Check({Finite(), Greater(0.0)})};
-    return s;
-  }();
+  static const Schema schema = SchemaOf<PointSpec>(
+      "[[dispersion.point]] table",
+      {Key<&PointSpec::value>("value", "", "a tabulated value").Require(kRequired),
+       Key<&PointSpec::weight>("weight", "", "its weight").Check({Finite(), Greater(0.0)})});
   return schema;
 }
 
 bool IsNormal(const DispersionSpec& d) { return d.distribution == Distribution::kNormal; }
 
+void FinishDispersion(void* item, ReadScope& scope) {
+  DispersionSpec& d = As<DispersionSpec>(item);
+  d.line = scope.line();
+  if (d.distribution == Distribution::kTable && d.points.empty()) {
+    scope.Issue("point", "[[dispersion.point]] tables for a table distribution");
+  }
+}
+
 const Schema& DispersionSchema() {
-  static const Schema schema = [] {
-    using D = DispersionSpec;
-    Schema s;
-    s.name = "[[dispersion]] table";
-    s.defaults = &DefaultsOf<D>;
-    s.keys = {
-        Key<&D::path>("path", "", "the dispersed input").Require(kRequired),
-        EnumKey<&kDistributions, &D::distribution>("distribution", "its distribution"),
-        Key<&D::sigma>("sigma", "", "normal: standard deviation")
-            .Check({Finite(), Greater(0.0)})
-            .Require({&RequirementOf<D, &IsNormal>, "for a normal distribution"}),
-        Key<&D::lower>("lower", "", "uniform: lower end").Check({Finite()}),
-    };
-    s.tables = {ArrayOf<&D::points>("point", PointSchema(), "a tabulated point")};
-    s.finish = [](void* item, ReadScope& scope) {
-      DispersionSpec& d = As<D>(item);
-      d.line = scope.line();
-      if (d.distribution == Distribution::kTable && d.points.empty()) {
-        scope.Issue("point", "[[dispersion.point]] tables for a table distribution");
-      }
-    };
-    return s;
-  }();
+  using D = DispersionSpec;
+  static const Schema schema = SchemaOf<D>(
+      "[[dispersion]] table",
+      {Key<&D::path>("path", "", "the dispersed input").Require(kRequired),
+       EnumKey<&kDistributions, &D::distribution>("distribution", "its distribution"),
+       Key<&D::sigma>("sigma", "", "normal: standard deviation")
+           .Check({Finite(), Greater(0.0)})
+           .Require({&RequirementOf<D, &IsNormal>, "for a normal distribution"}),
+       Key<&D::lower>("lower", "", "uniform: lower end").Check({Finite()})},
+      {ArrayOf<&D::points>("point", PointSchema(), "a tabulated point")}, &FinishDispersion);
   return schema;
 }
 
 const Schema& InnerSchema() {
-  static const Schema schema = [] {
-    Schema s;
-    s.name = "inner";
-    s.defaults = &DefaultsOf<InnerSpec>;
-    s.keys = {Key<&InnerSpec::mass_kg>("vehicle.mass_kg", "kg", "mass")
-                  .Check({Finite(), Greater(0.0)})};
-    return s;
-  }();
+  static const Schema schema = SchemaOf<InnerSpec>(
+      "inner",
+      {Key<&InnerSpec::mass_kg>("vehicle.mass_kg", "kg", "mass").Check({Finite(), Greater(0.0)})});
   return schema;
 }
 
 const Schema& CampaignSchema() {
+  using C = CampaignSpec;
   static const Schema schema = [] {
-    using C = CampaignSpec;
-    Schema s;
-    s.name = "campaign";
-    s.defaults = &DefaultsOf<C>;
-    s.keys = {
-        Key<&C::name>("campaign.name", "", "its name").Require(kRequired),
-        Key<&C::runs>("campaign.runs", "", "number of runs").Check({AtLeast(1), AtMost(1000000)}),
-        Key<&C::seed>("campaign.seed", "", "random seed"),
-        Key<&C::correlation>("correlation.matrix", "", "correlation of the dispersions")
-            .Check({Finite(), AtLeast(-1.0), AtMost(1.0)}),
-    };
-    SchemaTable base;
-    base.path = "base";
-    base.kind = TableKind::kSubtree;
-    base.schema = &InnerSchema();
-    base.read = [](void* object, const InputNode& node, ReadScope& scope) {
-      ReadTable(InnerSchema(), node, &As<C>(object).base, scope);
-      FinishTable(InnerSchema(), &As<C>(object).base, scope);
-    };
-    base.write_subtree = [](const void* object, std::string_view prefix) {
-      return FormatSchemaTables(InnerSchema(), &As<C>(object).base, prefix);
-    };
-    base.same_subtree = [](const void* a, const void* b) {
-      return DifferingPaths(InnerSchema(), &As<C>(a).base, &As<C>(b).base).empty();
-    };
-    s.tables = {ArrayOf<&C::dispersions>("dispersion", DispersionSchema(), "a dispersed input")
-                    .AtLeastOne("with a path"),
-                std::move(base)};
-    return s;
+    SchemaTable base = SubtreeOf<&C::base>(
+        "base", InnerSchema(), "the base document",
+        [](void* object, const InputNode& node, ReadScope& scope) {
+          ReadTable(InnerSchema(), node, &As<C>(object).base, scope);
+          FinishTable(InnerSchema(), &As<C>(object).base, scope);
+        });
+    return SchemaOf<C>(
+        "campaign",
+        {Key<&C::name>("campaign.name", "", "its name").Require(kRequired),
+         Key<&C::runs>("campaign.runs", "", "number of runs").Check({AtLeast(1), AtMost(1000000)}),
+         Key<&C::seed>("campaign.seed", "", "random seed"),
+         Key<&C::correlation>("correlation.matrix", "", "correlation of the dispersions")
+             .Check({Finite(), AtLeast(-1.0), AtMost(1.0)})},
+        {ArrayOf<&C::dispersions>("dispersion", DispersionSchema(), "a dispersed input")
+             .AtLeastOne("with a path"),
+         std::move(base)});
   }();
   return schema;
 }
@@ -183,27 +158,12 @@ CampaignSpec Read(const std::string& text, const std::vector<std::string>& set =
   return spec;
 }
 
-std::vector<InputIssue> Issues(const std::string& text, const std::vector<std::string>& set = {}) {
-  try {
-    Read(text, set);
-  } catch (const InputError& e) {
-    return e.issues();
-  }
-  ADD_FAILURE() << "no InputError for\n" << text;
-  return {};
-}
-
 std::string Messages(const std::string& text, const std::vector<std::string>& set = {}) {
-  std::string all;
-  for (const InputIssue& issue : Issues(text, set)) all += issue.Format() + "\n";
-  return all;
+  return testing::FormatIssues(testing::IssuesOf([&] { Read(text, set); }));
 }
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+std::string Replace(const std::string& text, const std::string& from, const std::string& to) {
+  return testing::ReplaceFirst(text, from, to);
 }
 
 TEST(SchemaReader, NestedArraysOfTablesMatrixAndSubtree) {
@@ -317,7 +277,7 @@ TEST(SchemaWriter, ResolvedCopyReadsBackTheSameSpec) {
   other.dispersions[1].points[1].weight = 3.0;
   other.base.mass_kg = 2.0;
   EXPECT_EQ(DifferingPaths(CampaignSchema(), &spec, &other),
-            (std::vector<std::string>{"dispersion[2].point[2].weight", "base"}));
+            (std::vector<std::string>{"dispersion[2].point[2].weight", "base.vehicle.mass_kg"}));
 }
 
 TEST(FormatPage, BlocksOfEveryTableOfKeysAndTheirMarkers) {

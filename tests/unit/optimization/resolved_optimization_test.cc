@@ -12,31 +12,17 @@
 #include "sixdof/optimization/load_optimization.h"
 #include "sixdof/optimization/optimization_schema.h"
 #include "sixdof/problem/problem_schema.h"
+#include "support/input_messages.h"
 #include "support/reference.h"
 
 namespace sixdof {
 namespace {
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string text;
-  for (const std::string& item : items) text += item + " ";
-  return text;
-}
-
-std::vector<InputIssue> Issues(const std::string& text, const std::vector<std::string>& set = {}) {
-  try {
-    ParseOptimization(text, "dir/opt.toml", set);
-  } catch (const InputError& e) {
-    return e.issues();
-  }
-  ADD_FAILURE() << "no InputError for\n" << text;
-  return {};
-}
+using testing::JoinItems;
 
 std::string Messages(const std::string& text, const std::vector<std::string>& set = {}) {
-  std::string all;
-  for (const InputIssue& issue : Issues(text, set)) all += issue.Format() + "\n";
-  return all;
+  return testing::FormatIssues(
+      testing::IssuesOf([&] { ParseOptimization(text, "dir/opt.toml", set); }));
 }
 
 class ShippedOptimization : public ::testing::TestWithParam<const char*> {};
@@ -51,8 +37,8 @@ TEST_P(ShippedOptimization, ResolvedCopyIsSelfContainedAndReadsBackTheSameSpec) 
   EXPECT_NE(text.find("\n[base.termination]\ntime_s = 0.75"), std::string::npos) << text;
   // Read from elsewhere: it needs no other file.
   const OptimizationSpec again = ParseOptimization(text, "/nowhere/resolved.toml");
-  EXPECT_EQ(Join(DifferingPaths(OptimizationSchema(), &spec, &again)), "");
-  EXPECT_EQ(Join(DifferingPaths(ProblemSchema(), &spec.base, &again.base)), "");
+  EXPECT_EQ(JoinItems(DifferingPaths(OptimizationSchema(), &spec, &again)), "");
+  EXPECT_EQ(JoinItems(DifferingPaths(ProblemSchema(), &spec.base, &again.base)), "");
   EXPECT_EQ(again.base_source, "/nowhere/resolved.toml [base]");
   // The same text again, but for the comment naming where it was read from.
   const auto without_header = [](const std::string& s) { return s.substr(s.find("\n\n")); };
@@ -61,8 +47,8 @@ TEST_P(ShippedOptimization, ResolvedCopyIsSelfContainedAndReadsBackTheSameSpec) 
   OptimizationSpec other = again;
   other.variables.back().upper += 1.0;
   other.base.vehicle.mass_kg *= 2.0;
-  EXPECT_EQ(Join(DifferingPaths(OptimizationSchema(), &spec, &other)),
-            "variables[" + std::to_string(spec.variables.size()) + "].upper base ");
+  EXPECT_EQ(JoinItems(DifferingPaths(OptimizationSchema(), &spec, &other)),
+            "variables[" + std::to_string(spec.variables.size()) + "].upper base.vehicle.mass_kg ");
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ShippedOptimization,
@@ -95,11 +81,8 @@ constexpr const char* kInline =
     "metric = \"peak_total_aoa_deg\"\n"     // 23
     "upper = 5.0\n";                        // 24
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+std::string Replace(const std::string& text, const std::string& from, const std::string& to) {
+  return testing::ReplaceFirst(text, from, to);
 }
 
 TEST(InlineBase, IssuesKeepTheLinesOfTheFileAndNameTheKeysAsWritten) {
