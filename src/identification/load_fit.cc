@@ -206,12 +206,6 @@ Schema BuildFitSchema() {
 
 // --- checks that need the flights -------------------------------------------------------
 
-bool IsRealScalarPath(std::string_view path) {
-  if (IsTableScalarPath(path)) return true;
-  const KeyInfo* key = FindKey(path);
-  return key != nullptr && key->rule.kind == ValueKind::kNumber;
-}
-
 bool IsFileName(std::string_view name) {
   if (name.empty() || name == "." || name == "..") return false;
   return std::all_of(name.begin(), name.end(), [](char c) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sixdof/input/value.h"
+#include "sixdof/input/value_text.h"
 
 namespace sixdof {
 namespace {
@@ -25,23 +26,23 @@ std::string Cell(std::string_view text) {
 std::string DefaultCell(const SchemaKey& key, const Schema& schema) {
   if (!key.default_doc.empty()) return std::string(key.default_doc);
   if (key.required.applies != nullptr) {
-    return key.required.when.empty() ? "**required**" : "required " + std::string(key.required.when);
+    return key.required.when.empty() ? "**required**" : Concat({"required ", key.required.when});
   }
   if (key.get == nullptr || schema.defaults == nullptr) return "";
   const std::string value = FormatValue(key.get(schema.defaults()), key.rule.kind);
-  return value.empty() ? "not set" : "`" + value + "`";
+  return value.empty() ? "not set" : Concat({"`", value, "`"});
 }
 
 /// "| a | b |  |" -> "| a | b | |": one markdown table row.
 std::string Row(const std::vector<std::string>& cells) {
   std::string row = "|";
-  for (const std::string& cell : cells) row += cell.empty() ? " |" : " " + Cell(cell) + " |";
+  for (const std::string& cell : cells) row += cell.empty() ? " |" : Concat({" ", Cell(cell), " |"});
   return row + "\n";
 }
 
 std::string KeyRow(const SchemaKey& key, const Schema& schema) {
   const std::string type = key.rule.TypeName() + (key.optional ? ", optional" : "");
-  return Row({"`" + std::string(key.Name()) + "`", type, DefaultCell(key, schema),
+  return Row({Concat({"`", key.Name(), "`"}), type, DefaultCell(key, schema),
               std::string(key.rule.unit), std::string(key.doc)});
 }
 

@@ -72,6 +72,12 @@ std::vector<std::string_view> NumericScalarPaths() {
   return paths;
 }
 
+bool IsRealScalarPath(std::string_view path) {
+  if (IsTableScalarPath(path)) return true;
+  const KeyInfo* key = FindKey(path);
+  return key != nullptr && key->rule.kind == ValueKind::kNumber;
+}
+
 std::optional<double> GetScalar(const ProblemSpec& spec, std::string_view path) {
   if (IsTableScalarPath(path)) return GetTableScalar(spec, path);
   const InputValue value = NumericKey(path, "").get(&spec);

@@ -43,6 +43,10 @@ std::vector<std::string_view> SectionKeyNames(std::string_view section);
 /// SetScalar, `--set`, the optimizer and the fit can address.
 std::vector<std::string_view> NumericScalarPaths();
 
+/// A real-valued path: a number key (not an integer) or a table scalar ("<table>.scale",
+/// "<table>.constant", "<table>.values[k]"): what a fit can estimate.
+bool IsRealScalarPath(std::string_view path);
+
 /// The value of a numeric scalar key; std::nullopt for an optional key that is not set.
 /// Throws InputError for an unknown or non-numeric path.
 std::optional<double> GetScalar(const ProblemSpec& spec, std::string_view path);

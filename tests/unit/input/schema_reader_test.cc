@@ -44,6 +44,10 @@ struct InnerSpec {
   double mass_kg = 1.0;
 };
 
+struct LimitSpec {
+  int max_failures = 0;
+};
+
 struct CampaignSpec {
   std::string name;
   long runs = 100;
@@ -51,6 +55,7 @@ struct CampaignSpec {
   std::vector<std::vector<double>> correlation;
   std::vector<DispersionSpec> dispersions;
   InnerSpec base;
+  LimitSpec limits;
 };
 
 constexpr std::array kDistributions = {std::pair{"normal"sv, Distribution::kNormal},
@@ -96,6 +101,13 @@ const Schema& InnerSchema() {
   return schema;
 }
 
+const Schema& LimitSchema() {
+  static const Schema schema = SchemaOf<LimitSpec>(
+      "[limits] table",
+      {Key<&LimitSpec::max_failures>("max_failures", "", "failed runs allowed").Check({AtLeast(0)})});
+  return schema;
+}
+
 const Schema& CampaignSchema() {
   using C = CampaignSpec;
   static const Schema schema = [] {
@@ -114,7 +126,7 @@ const Schema& CampaignSchema() {
              .Check({Finite(), AtLeast(-1.0), AtMost(1.0)})},
         {ArrayOf<&C::dispersions>("dispersion", DispersionSchema(), "a dispersed input")
              .AtLeastOne("with a path"),
-         std::move(base)});
+         std::move(base), SectionOf<&C::limits>("limits", LimitSchema(), "limits of the campaign")});
   }();
   return schema;
 }
@@ -138,7 +150,9 @@ constexpr const char* kGood =
     "value = 1.1\n"                         // 15
     "weight = 2\n"                          // 16
     "[base.vehicle]\n"                      // 17
-    "mass_kg = 2.5\n";                      // 18
+    "mass_kg = 2.5\n"                       // 18
+    "[limits]\n"                            // 19
+    "max_failures = 3\n";                   // 20
 
 /// Reads a campaign text as a loader would: document, keys, --set, required keys.
 CampaignSpec Read(const std::string& text, const std::vector<std::string>& set = {}) {
@@ -181,6 +195,9 @@ TEST(SchemaReader, NestedArraysOfTablesMatrixAndSubtree) {
   EXPECT_EQ(spec.dispersions[1].points[1].weight, 2.0);
   EXPECT_EQ(spec.dispersions[1].points[0].weight, 1.0);
   EXPECT_EQ(spec.base.mass_kg, 2.5);
+  EXPECT_EQ(spec.limits.max_failures, 3);
+  EXPECT_EQ(Messages(Replace(kGood, "max_failures = 3", "max_failures = -1")),
+            "c.toml:20: limits.max_failures = -1: expected an integer >= 0\n");
 }
 
 TEST(SchemaReader, UnknownNamesAtEveryDepthGetTheNearestName) {
@@ -189,7 +206,7 @@ TEST(SchemaReader, UnknownNamesAtEveryDepthGetTheNearestName) {
             "did you mean dispersion[2].point[2].weight?\n");
   EXPECT_EQ(Messages(Replace(kGood, "[correlation]", "[corelation]")),
             "c.toml:4: corelation = [corelation]: expected a section: one of [campaign], "
-            "[correlation], [[dispersion]], [base]; did you mean [correlation]?\n");
+            "[correlation], [[dispersion]], [base], [limits]; did you mean [correlation]?\n");
   EXPECT_EQ(Messages(Replace(kGood, "[[dispersion.point]]\nvalue = 0.9",
                              "[[dispersion.pont]]\nvalue = 0.9")),
             "c.toml:12: dispersion[2].pont = [[dispersion.pont]]: expected one of: path, "
@@ -235,7 +252,7 @@ TEST(SchemaReader, ConditionalRequirementAndItemChecks) {
             "path; required\n");
   // A table where a key's value is expected: the value as written is the table's header.
   EXPECT_EQ(Messages(Replace(kGood, "runs = 500\n", "") + "[campaign.runs]\nx = 1\n"),
-            "c.toml:18: campaign.runs = [campaign.runs]: expected an integer from 1 to "
+            "c.toml:20: campaign.runs = [campaign.runs]: expected an integer from 1 to "
             "1000000\n");
 }
 
@@ -276,8 +293,10 @@ TEST(SchemaWriter, ResolvedCopyReadsBackTheSameSpec) {
   CampaignSpec other = again;
   other.dispersions[1].points[1].weight = 3.0;
   other.base.mass_kg = 2.0;
+  other.limits.max_failures = 1;
   EXPECT_EQ(DifferingPaths(CampaignSchema(), &spec, &other),
-            (std::vector<std::string>{"dispersion[2].point[2].weight", "base.vehicle.mass_kg"}));
+            (std::vector<std::string>{"dispersion[2].point[2].weight", "base.vehicle.mass_kg",
+                                      "limits.max_failures"}));
 }
 
 TEST(FormatPage, BlocksOfEveryTableOfKeysAndTheirMarkers) {
@@ -285,7 +304,7 @@ TEST(FormatPage, BlocksOfEveryTableOfKeysAndTheirMarkers) {
   std::vector<std::string> names;
   for (const FormatBlock& block : blocks) names.push_back(block.name);
   EXPECT_EQ(names, (std::vector<std::string>{"campaign", "correlation", "dispersion",
-                                             "dispersion.point"}));
+                                             "dispersion.point", "limits"}));
   EXPECT_NE(blocks[2].markdown.find("| `sigma` | number, optional | required for a normal "
                                     "distribution | | normal: standard deviation |"),
             std::string::npos)
@@ -297,7 +316,7 @@ TEST(FormatPage, BlocksOfEveryTableOfKeysAndTheirMarkers) {
   EXPECT_NE(regenerated.find("<!-- keys: campaign -->\n| key | type |"), std::string::npos);
   EXPECT_EQ(regenerated.find("old"), std::string::npos);
   EXPECT_NE(regenerated.find("\n## [dispersion.point]\n"), std::string::npos);  // appended
-  EXPECT_EQ(problems.size(), 4u);  // "nothing" is unknown; three blocks were missing
+  EXPECT_EQ(problems.size(), 5u);  // "nothing" is unknown; four blocks were missing
 }
 
 }  // namespace
