@@ -82,7 +82,9 @@ SchemaTable FlightBaseTable() {
   return SubtreeOf<&FlightInput::flight, &FitFlight::problem>(
       "base", ProblemSchema(),
       "the flight's problem inline: every section of a problem file under [flight.base.*]",
-      [](void* flight, const InputNode& node, ReadScope&) { As<FlightInput>(flight).base = &node; });
+      [](void* flight, const InputNode& node, ReadScope&) {
+        As<FlightInput>(flight).base = &node;
+      });
 }
 
 bool NoInlineBase(const FlightInput& flight) { return flight.base == nullptr; }
@@ -126,7 +128,8 @@ void FinishParameter(void* object, ReadScope& scope) {
   FitParameter& p = As<FitParameter>(object);
   p.line = scope.line();
   if (p.initial.size() > 1 && !p.per_flight) {
-    scope.Issue("initial", "a number, or (with per_flight = true) an array of numbers, one per flight");
+    scope.Issue("initial",
+                "a number, or (with per_flight = true) an array of numbers, one per flight");
   }
   if (p.lower && p.upper && !(*p.lower < *p.upper)) {
     scope.Issue("upper", "an upper bound greater than lower = " + FormatDouble(*p.lower));

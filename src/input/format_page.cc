@@ -36,7 +36,8 @@ std::string DefaultCell(const SchemaKey& key, const Schema& schema) {
 /// "| a | b |  |" -> "| a | b | |": one markdown table row.
 std::string Row(const std::vector<std::string>& cells) {
   std::string row = "|";
-  for (const std::string& cell : cells) row += cell.empty() ? " |" : Concat({" ", Cell(cell), " |"});
+  for (const std::string& cell : cells)
+    row += cell.empty() ? " |" : Concat({" ", Cell(cell), " |"});
   return row + "\n";
 }
 
@@ -83,7 +84,8 @@ class BlockCollector {
 
  private:
   void Add(const std::string& block, const std::string& key, std::string row) {
-    auto it = std::find_if(blocks_.begin(), blocks_.end(), [&](const auto& b) { return b.first == block; });
+    auto it = std::find_if(blocks_.begin(), blocks_.end(),
+                           [&](const auto& b) { return b.first == block; });
     if (it == blocks_.end()) it = blocks_.insert(blocks_.end(), {block, {}});
     const bool known = !key.empty() && std::any_of(it->second.begin(), it->second.end(),
                                                    [&](const auto& r) { return r.first == key; });
@@ -115,8 +117,10 @@ std::string RegenerateFormatPage(std::string_view page, const Schema& schema,
   std::size_t at = 0;
   while (true) {
     const std::size_t begin = page.find(kBegin, at);
-    const std::size_t name_end = begin == std::string_view::npos ? begin : page.find(kBeginEnd, begin);
-    const std::size_t end = name_end == std::string_view::npos ? name_end : page.find(kEnd, name_end);
+    const std::size_t name_end =
+        begin == std::string_view::npos ? begin : page.find(kBeginEnd, begin);
+    const std::size_t end =
+        name_end == std::string_view::npos ? name_end : page.find(kEnd, name_end);
     if (end == std::string_view::npos) break;
     const std::string name(page.substr(begin + kBegin.size(), name_end - begin - kBegin.size()));
     out.append(page.substr(at, name_end + kBeginEnd.size() - at));

@@ -40,8 +40,8 @@ void ReadScope::Issue(std::string_view relative, std::string expected,
   const Origin* origin = Find(relative);
   std::string text = value ? std::move(*value) : (origin ? origin->text : std::string());
   if (origin != nullptr && origin->line == 0) {
-    context_.AddIssue(InputIssue{"", "--set " + std::string(relative), 0, std::move(text),
-                                 std::move(expected)});
+    context_.AddIssue(
+        InputIssue{"", "--set " + std::string(relative), 0, std::move(text), std::move(expected)});
     return;
   }
   IssueAt(LineOf(relative), relative, std::move(text), std::move(expected));

@@ -71,22 +71,20 @@ void ReadArray(const SchemaTable& table, const InputMember& member, void* object
     }
   } else {
     scope.IssueAt(member.line, table.path, node.text,
-                  table.single_table
-                      ? Concat({"[", TomlPath(base), "] or ", table.Header(scope.prefix()), " tables"})
-                      : "an array of tables " + table.Header(scope.prefix()));
+                  table.single_table ? Concat({"[", TomlPath(base), "] or ",
+                                               table.Header(scope.prefix()), " tables"})
+                                     : "an array of tables " + table.Header(scope.prefix()));
   }
 }
 
-void ReadOpen(const SchemaTable& table, const InputMember& member, void* object,
-              ReadScope& scope) {
+void ReadOpen(const SchemaTable& table, const InputMember& member, void* object, ReadScope& scope) {
   if (!RequireTable(member, table.path, "a table " + table.Header(scope.prefix()), scope)) return;
   const std::vector<std::string_view> names =
       table.names != nullptr ? table.names() : std::vector<std::string_view>();
   for (const InputMember& entry : member.value.members) {
     const std::string path = Join(table.path, entry.key);
     scope.context().Record(scope.Path(path), {entry.line, entry.value.text});
-    if (table.names != nullptr &&
-        std::find(names.begin(), names.end(), entry.key) == names.end()) {
+    if (table.names != nullptr && std::find(names.begin(), names.end(), entry.key) == names.end()) {
       std::string expected(table.names_doc);
       if (const auto near = NearestName(entry.key, names)) {
         expected += "; did you mean " + scope.Path(Join(table.path, *near)) + "?";
@@ -135,7 +133,8 @@ void ReadMembers(const Schema& schema, const InputNode& table, std::string_view 
     } else if (const SchemaTable* sub = schema.FindTable(path)) {
       ReadTableMember(*sub, member, object, scope);
     } else if (schema.IsSection(path)) {
-      if (!RequireTable(member, path, Concat({"a table [", TomlPath(scope.Path(path)), "]"}), scope)) {
+      if (!RequireTable(member, path, Concat({"a table [", TomlPath(scope.Path(path)), "]"}),
+                        scope)) {
         continue;
       }
       scope.context().Record(scope.Path(path), {member.line, member.value.text});
@@ -149,8 +148,8 @@ void ReadMembers(const Schema& schema, const InputNode& table, std::string_view 
 
 std::string MissingArrayExpectation(const SchemaTable& table, std::string_view prefix) {
   const std::string space = table.items_doc.empty() ? "" : " ";
-  return Concat({"one or more ", table.Header(prefix), " tables", space, table.items_doc,
-                 "; required"});
+  return Concat(
+      {"one or more ", table.Header(prefix), " tables", space, table.items_doc, "; required"});
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ std::vector<std::string_view> KeySections(const Schema& schema) {
   std::vector<std::string_view> sections;
   for (const SchemaKey& key : schema.keys) {
     const std::string_view section = key.Section();
-    if (!section.empty() && std::find(sections.begin(), sections.end(), section) == sections.end()) {
+    if (!section.empty() &&
+        std::find(sections.begin(), sections.end(), section) == sections.end()) {
       sections.push_back(section);
     }
   }
@@ -46,8 +47,8 @@ std::string TableText(const SchemaTable& table, const void* object, std::string_
       if (table.write != nullptr) return table.write(object, table, prefix);
       const void* section = table.view(object, table);
       if (section == nullptr) return "";
-      return Concat({"\n", table.Header(prefix), "\n",
-                     FormatSchemaTables(*table.schema, section, inner)});
+      return Concat(
+          {"\n", table.Header(prefix), "\n", FormatSchemaTables(*table.schema, section, inner)});
     }
     case TableKind::kArray: {
       std::string text;
@@ -69,8 +70,8 @@ void Differ(const std::string& path, bool differ, std::vector<std::string>& out)
   if (differ) out.push_back(path);
 }
 
-void DifferingTable(const SchemaTable& table, const void* a, const void* b,
-                    const std::string& path, std::vector<std::string>& out) {
+void DifferingTable(const SchemaTable& table, const void* a, const void* b, const std::string& path,
+                    std::vector<std::string>& out) {
   const std::string inner = path + ".";
   switch (table.kind) {
     case TableKind::kSubtree:
@@ -79,17 +80,16 @@ void DifferingTable(const SchemaTable& table, const void* a, const void* b,
       if (table.view(a, table) == nullptr || table.view(b, table) == nullptr) {
         return Differ(path, table.view(a, table) != table.view(b, table), out);
       }
-      for (std::string& p : DifferingPaths(*table.schema, table.view(a, table),
-                                           table.view(b, table), inner)) {
+      for (std::string& p :
+           DifferingPaths(*table.schema, table.view(a, table), table.view(b, table), inner)) {
         out.push_back(std::move(p));
       }
       return;
     case TableKind::kArray:
       if (table.size(a) != table.size(b)) return out.push_back(path);
       for (std::size_t i = 0; i < table.size(a); ++i) {
-        for (std::string& p :
-             DifferingPaths(*table.schema, table.item(a, i), table.item(b, i),
-                            path + "[" + std::to_string(i + 1) + "].")) {
+        for (std::string& p : DifferingPaths(*table.schema, table.item(a, i), table.item(b, i),
+                                             path + "[" + std::to_string(i + 1) + "].")) {
           out.push_back(std::move(p));
         }
       }
@@ -97,9 +97,10 @@ void DifferingTable(const SchemaTable& table, const void* a, const void* b,
     case TableKind::kOpen: {
       const auto x = table.entries(a);
       const auto y = table.entries(b);
-      const bool same = std::equal(x.begin(), x.end(), y.begin(), y.end(), [](const auto& p, const auto& q) {
-        return p.first == q.first && SameValue(p.second, q.second);
-      });
+      const bool same =
+          std::equal(x.begin(), x.end(), y.begin(), y.end(), [](const auto& p, const auto& q) {
+            return p.first == q.first && SameValue(p.second, q.second);
+          });
       return Differ(path, !same, out);
     }
   }
@@ -109,8 +110,8 @@ void DifferingTable(const SchemaTable& table, const void* a, const void* b,
 
 std::string FormatTomlKey(std::string_view name) {
   const bool bare = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
   return bare ? std::string(name) : QuoteTomlString(name);
 }

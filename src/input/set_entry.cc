@@ -12,8 +12,8 @@ constexpr std::string_view kSetPrefix = "--set ";
 
 void AddSetIssue(ReadContext& context, std::string_view path, std::string value,
                  std::string expected) {
-  context.AddIssue(InputIssue{"", std::string(kSetPrefix) + std::string(path), 0,
-                              std::move(value), std::move(expected)});
+  context.AddIssue(InputIssue{"", std::string(kSetPrefix) + std::string(path), 0, std::move(value),
+                              std::move(expected)});
 }
 
 /// The value of an entry as a node: TOML when it is one value, else a bare string.

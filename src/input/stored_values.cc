@@ -11,12 +11,14 @@ namespace {
 void CheckNumbers(const SchemaKey& key, const InputValue& value,
                   std::vector<StoredValueProblem>& out) {
   if (const auto* number = std::get_if<double>(&value)) {
-    if (!std::isfinite(*number)) out.push_back({key.path, FormatDouble(*number), "a finite number"});
+    if (!std::isfinite(*number))
+      out.push_back({key.path, FormatDouble(*number), "a finite number"});
     return;
   }
   const auto* list = std::get_if<std::vector<double>>(&value);
   if (list == nullptr) return;
-  const auto bad = std::find_if(list->begin(), list->end(), [](double v) { return !std::isfinite(v); });
+  const auto bad =
+      std::find_if(list->begin(), list->end(), [](double v) { return !std::isfinite(v); });
   if (bad == list->end()) return;
   out.push_back({key.path, FormatDoubleList(*list),
                  "finite numbers; element " + std::to_string(bad - list->begin()) + " is " +

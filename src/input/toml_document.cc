@@ -105,8 +105,9 @@ class Converter {
     } else if (const auto* array = node.as_array()) {
       out.kind = NodeKind::kArray;
       for (const toml::node& element : *array) out.items.push_back(Convert(element, path, true));
-      const bool of_headers = !out.items.empty() && std::all_of(out.items.begin(), out.items.end(),
-          [](const InputNode& item) { return item.from_header; });
+      const bool of_headers =
+          !out.items.empty() && std::all_of(out.items.begin(), out.items.end(),
+                                            [](const InputNode& item) { return item.from_header; });
       if (of_headers) out.text = "[[" + path + "]]";
     } else {
       Scalar(node, out);
@@ -168,10 +169,10 @@ InputDocument ParseInputDocument(std::string_view raw_text, const std::string& s
     root = toml::parse(text, std::string_view(source_name));
   } catch (const toml::parse_error& error) {
     const auto& begin = error.source().begin;
-    document.syntax_issue = InputIssue{
-        source_name, "", static_cast<int>(begin.line), std::string(lines.Line(begin.line)),
-        "valid TOML: " + std::string(error.description()) + " (column " +
-            std::to_string(begin.column) + ")"};
+    document.syntax_issue = InputIssue{source_name, "", static_cast<int>(begin.line),
+                                       std::string(lines.Line(begin.line)),
+                                       "valid TOML: " + std::string(error.description()) +
+                                           " (column " + std::to_string(begin.column) + ")"};
     return document;
   }
   const InputNode converted = Converter(lines).Convert(root, "", false);

@@ -55,9 +55,8 @@ std::string UnknownNameExpectation(const Schema& schema, std::string_view prefix
   std::string expected = ListOf(children, prefix, parent);
   std::optional<std::string> suggestion;
   if (const auto near = NearestName(name, names)) {
-    const SchemaChild& child =
-        children[static_cast<std::size_t>(std::find(names.begin(), names.end(), *near) -
-                                          names.begin())];
+    const SchemaChild& child = children[static_cast<std::size_t>(
+        std::find(names.begin(), names.end(), *near) - names.begin())];
     const std::string full = Join(parent, *near);
     if (!rest.empty() && child.key == nullptr && schema.FindKey(full + "." + std::string(rest))) {
       suggestion = std::string(prefix) + full + "." + std::string(rest);

@@ -278,7 +278,8 @@ std::string FormatValue(const InputValue& value, ValueKind kind) {
     std::string operator()(const std::vector<std::string>& v) const {
       if (kind == ValueKind::kStringOrList && v.size() == 1) return QuoteTomlString(v.front());
       std::string text = "[";
-      for (std::size_t i = 0; i < v.size(); ++i) text += (i > 0 ? ", " : "") + QuoteTomlString(v[i]);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        text += (i > 0 ? ", " : "") + QuoteTomlString(v[i]);
       return text + "]";
     }
     std::string operator()(const std::vector<std::vector<double>>& rows) const {

@@ -25,8 +25,7 @@ namespace {
 
 /// The base problem: a file (relative to the optimization file) or the inline [base], with
 /// the --set entries applied and validated. False when there is none.
-bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides,
-              ReadScope& scope) {
+bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides, ReadScope& scope) {
   const std::string& file = scope.context().file();
   const InputNode* inline_base = InlineBaseNode(scope);
   const bool file_given = scope.Given("optimization.problem");
@@ -60,8 +59,7 @@ bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides,
 }
 
 /// The base problem's value at a variable's path; an issue when it is not a numeric path.
-std::optional<double> BaseValue(const ProblemSpec& base, const std::string& path,
-                                ReadScope& item) {
+std::optional<double> BaseValue(const ProblemSpec& base, const std::string& path, ReadScope& item) {
   try {
     return (IsTableScalarPath(path) ? GetTableScalar(base, path) : GetScalar(base, path))
         .value_or(0.0);  // an optional key that is not set
@@ -145,7 +143,8 @@ OptimizationSpec ParseOptimization(const std::string& text, const std::string& s
   ReadTable(OptimizationSchema(), document.root, &spec, scope);
   ApplyAlgorithmFlag(algorithm, spec, context);
   if (!scope.Given("optimization")) {
-    scope.IssueAt(0, "optimization", "", "a table [optimization] with problem = \"base problem file\"");
+    scope.IssueAt(0, "optimization", "",
+                  "a table [optimization] with problem = \"base problem file\"");
   }
   FinishTable(OptimizationSchema(), &spec, scope);
   spec.solver.line = scope.Given("solver") ? scope.LineOf("solver") : 0;
@@ -165,8 +164,8 @@ OptimizationSpec ParseOptimization(const std::string& text, const std::string& s
 OptimizationSpec LoadOptimization(const std::filesystem::path& file,
                                   const std::vector<std::string>& base_overrides,
                                   const std::string& algorithm) {
-  return ParseOptimization(ReadInputFile(file, "optimization file"), file.string(),
-                           base_overrides, algorithm);
+  return ParseOptimization(ReadInputFile(file, "optimization file"), file.string(), base_overrides,
+                           algorithm);
 }
 
 }  // namespace sixdof

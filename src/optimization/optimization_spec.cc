@@ -335,7 +335,8 @@ SchemaTable SolverOptionsTable() {
 
 SchemaTable BaseTable() {
   return SubtreeOf<&OptimizationSpec::base>(
-      "base", ProblemSchema(), "an inline base problem: every section of a problem file under [base.*]",
+      "base", ProblemSchema(),
+      "an inline base problem: every section of a problem file under [base.*]",
       [](void*, const InputNode& node, ReadScope& scope) {
         scope.context().Scratch<const InputNode*>("base") = &node;  // read by LoadOptimization
       });

@@ -122,8 +122,10 @@ class SectionCommit {
 
   void ReadFile(TableSpec* out) {
     std::filesystem::path path(in_.file);
-    if (path.is_relative()) path = std::filesystem::path(scope_.context().file()).parent_path() / path;
-    const bool memtab = in_.format == "memtab" || (in_.format.empty() && path.extension() != ".csv");
+    if (path.is_relative())
+      path = std::filesystem::path(scope_.context().file()).parent_path() / path;
+    const bool memtab =
+        in_.format == "memtab" || (in_.format.empty() && path.extension() != ".csv");
     out->source = path.string();
     try {
       const Table table = memtab ? ReadMemtab(path) : ReadCsv(path);
@@ -144,8 +146,8 @@ class SectionCommit {
     }
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     int card = 1;
-    Table table = ParseMemtabTable(text, path.string(), &card, section_,
-                                   InterpolationOf(in_.interpolation));
+    Table table =
+        ParseMemtabTable(text, path.string(), &card, section_, InterpolationOf(in_.interpolation));
     if (table.dimension() > static_cast<int>(axis_names_.size())) {
       scope_.IssueAt(scope_.line(), "file", std::to_string(table.dimension()) + " variables",
                      "a table of at most " + std::to_string(axis_names_.size()) + " variables (" +

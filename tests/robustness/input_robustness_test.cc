@@ -59,9 +59,10 @@ TEST(InputRobustness, APresentKeyIsNeverShownAsMissing) {
   EXPECT_EQ(empty.find("(missing)"), std::string::npos) << empty;
   // The optimization file: an unknown table in an array item.
   const std::string opt = What([&] {
-    ParseOptimization("[optimization]\nproblem = \"p.toml\"\n[[variables]]\npath = \"x\"\n"
-                      "[variables.extra]\n",
-                      "opt.toml");
+    ParseOptimization(
+        "[optimization]\nproblem = \"p.toml\"\n[[variables]]\npath = \"x\"\n"
+        "[variables.extra]\n",
+        "opt.toml");
   });
   EXPECT_NE(opt.find("opt.toml:5: variables[1].extra = [variables.extra]: expected one of: "),
             std::string::npos)
@@ -89,8 +90,9 @@ TEST(InputRobustness, AByteOrderMarkIsSkipped) {
   EXPECT_NE(message.find("case.toml:1: mas_kg = 1.50: expected a section"), std::string::npos)
       << message;
   EXPECT_EQ(message.find(bom), std::string::npos);
-  EXPECT_EQ(ParseProblem(kProblem + "[problem]\nname = \"" + bom + "x\"\n", "case.toml").problem.name,
-            bom + "x");  // inside a string it is text
+  EXPECT_EQ(
+      ParseProblem(kProblem + "[problem]\nname = \"" + bom + "x\"\n", "case.toml").problem.name,
+      bom + "x");  // inside a string it is text
   // Through the CLI.
   const fs::path dir = FreshTempDir("input_bom");
   std::ofstream(dir / "bom.toml", std::ios::binary) << bom << kProblem;
@@ -101,8 +103,7 @@ TEST(InputRobustness, AByteOrderMarkIsSkipped) {
 
 TEST(InputRobustness, ANulByteDoesNotCutTheMessageShort) {
   const std::string nul(1, '\0');
-  const std::string message =
-      ProblemMessage(kProblem + "[problem]\nname = \"a" + nul + "b\"\n");
+  const std::string message = ProblemMessage(kProblem + "[problem]\nname = \"a" + nul + "b\"\n");
   EXPECT_NE(message.find("case.toml:16: 'name = \"a\\u0000b\"': expected valid TOML"),
             std::string::npos)
       << message;
@@ -112,8 +113,8 @@ TEST(InputRobustness, ANulByteDoesNotCutTheMessageShort) {
       << set;
   // Through the CLI, which prints the message.
   const fs::path dir = FreshTempDir("input_nul");
-  std::ofstream(dir / "nul.toml", std::ios::binary) << kProblem << "[problem]\nname = \"a" << nul
-                                                    << "b\"\n";
+  std::ofstream(dir / "nul.toml", std::ios::binary)
+      << kProblem << "[problem]\nname = \"a" << nul << "b\"\n";
   const CommandResult run = RunSixdof("run " + (dir / "nul.toml").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("expected valid TOML"), std::string::npos) << run.output;
@@ -129,7 +130,8 @@ TEST(InputRobustness, ASetValueSpanningLinesIsAnError) {
   const std::string optimize = What([&] {
     LoadOptimization(SourceDir() / "problems/optimize/finner_range/optimize.toml", {smuggled});
   });
-  EXPECT_NE(optimize.find("--set vehicle.mass_kg = 1.6\\n[vehicle]"), std::string::npos) << optimize;
+  EXPECT_NE(optimize.find("--set vehicle.mass_kg = 1.6\\n[vehicle]"), std::string::npos)
+      << optimize;
   const CommandResult run = RunSixdof("run problems/demo/finner_coast.toml --set '" + smuggled +
                                       "' --out " + FreshTempDir("input_set").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;

@@ -31,10 +31,10 @@ struct InputNode {
   /// rendering of it on one line; a table from a header is "[a.b]", an array-of-tables
   /// element "[[a]]". Never empty.
   std::string text;
-  std::string string_value;      ///< kString; kDateTime: as written
-  std::int64_t integer_value = 0;  ///< kInteger
-  double float_value = 0.0;        ///< kFloat
-  bool bool_value = false;         ///< kBoolean
+  std::string string_value;          ///< kString; kDateTime: as written
+  std::int64_t integer_value = 0;    ///< kInteger
+  double float_value = 0.0;          ///< kFloat
+  bool bool_value = false;           ///< kBoolean
   std::vector<InputNode> items;      ///< kArray
   std::vector<InputMember> members;  ///< kTable, in key order
   bool from_header = false;  ///< kTable: a [header] or [[header]] table (not an inline {...})
@@ -53,7 +53,7 @@ struct InputNode {
 /// One key of a table and its value.
 struct InputMember {
   std::string key;
-  int line = 0;    ///< of the key
+  int line = 0;  ///< of the key
   int column = 0;
   InputNode value;
 };

@@ -93,7 +93,8 @@ struct SchemaTable {
   TableKind kind = TableKind::kSection;
   std::string_view doc;       ///< one line
   std::string_view doc_name;  ///< its FORMAT block; "" = path (tables sharing keys share one)
-  const Schema* schema = nullptr;  ///< kSection, kArray: keys of one table; kSubtree: the other kind's
+  const Schema* schema =
+      nullptr;  ///< kSection, kArray: keys of one table; kSubtree: the other kind's
 
   // kSection: where its keys go and come from.
   void* (*open)(void* object, const SchemaTable& table, ReadScope& scope) = nullptr;
@@ -115,7 +116,7 @@ struct SchemaTable {
   const void* (*item)(const void* object, std::size_t index) = nullptr;
 
   // kOpen
-  ValueRule value;  ///< every entry's value
+  ValueRule value;                                     ///< every entry's value
   std::vector<std::string_view> (*names)() = nullptr;  ///< accepted names; nullptr: any
   std::string_view names_doc;  ///< what a name is ("an observable (a trajectory.csv column)")
   std::string (*set_entry)(void* object, const std::string& name, const InputValue& value,
@@ -147,15 +148,15 @@ std::string TomlPath(std::string_view display_path);
 
 /// A name directly under a path of a schema: a key, a section or a table.
 struct SchemaChild {
-  std::string_view name;                ///< "mass_kg", "vehicle", "cx"
-  const SchemaKey* key = nullptr;       ///< when a key
-  const SchemaTable* table = nullptr;   ///< when a table
+  std::string_view name;               ///< "mass_kg", "vehicle", "cx"
+  const SchemaKey* key = nullptr;      ///< when a key
+  const SchemaTable* table = nullptr;  ///< when a table
 };
 
 /// The keys and tables of one file kind, or of one table of it (an array item).
 struct Schema {
-  std::string_view name;  ///< "problem", "optimization", "[[variables]] table", for messages
-  std::vector<SchemaKey> keys;      ///< sections in order, keys in member order
+  std::string_view name;        ///< "problem", "optimization", "[[variables]] table", for messages
+  std::vector<SchemaKey> keys;  ///< sections in order, keys in member order
   std::vector<SchemaTable> tables;  ///< after the keys in the resolved copy
   /// Cross-field checks and derived defaults after the keys of one table are read (array
   /// items: each item; documents: the loader calls FinishTable).

@@ -36,8 +36,8 @@ struct MemberOf<M C::*> {
 template <auto kFirst, auto... kRest>
 struct Chain {
   using Object = typename MemberOf<decltype(kFirst)>::Class;
-  static auto& Of(Object& object) { return ((object.*kFirst) .* ... .* kRest); }
-  static const auto& Of(const Object& object) { return ((object.*kFirst) .* ... .* kRest); }
+  static auto& Of(Object& object) { return ((object.*kFirst).*....*kRest); }
+  static const auto& Of(const Object& object) { return ((object.*kFirst).*....*kRest); }
   using Member = std::remove_cvref_t<decltype(Of(std::declval<Object&>()))>;
 };
 
@@ -58,12 +58,13 @@ template <>
 struct Codec<std::optional<double>> {
   static constexpr ValueKind kKind = ValueKind::kNumber;
   static constexpr bool kOptional = true;
-  static InputValue Get(const std::optional<double>& v) { return v ? InputValue(*v) : InputValue(); }
+  static InputValue Get(const std::optional<double>& v) {
+    return v ? InputValue(*v) : InputValue();
+  }
   static void Set(std::optional<double>& m, const InputValue& v) { m = std::get<double>(v); }
 };
 template <class I>
-  requires(std::is_integral_v<I> && !std::is_same_v<I, bool>)
-struct Codec<I> {
+requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) struct Codec<I> {
   static constexpr ValueKind kKind = ValueKind::kInteger;
   static constexpr bool kOptional = false;
   static InputValue Get(I v) { return static_cast<std::int64_t>(v); }
@@ -309,8 +310,7 @@ const void* DefaultsOf() {
 /// A schema for objects of type T (its defaults a default-constructed T).
 template <class T>
 Schema SchemaOf(std::string_view name, std::vector<SchemaKey> keys,
-                std::vector<SchemaTable> tables = {},
-                void (*finish)(void*, ReadScope&) = nullptr) {
+                std::vector<SchemaTable> tables = {}, void (*finish)(void*, ReadScope&) = nullptr) {
   Schema schema;
   schema.name = name;
   schema.keys = std::move(keys);

@@ -50,8 +50,9 @@ std::optional<SetEntry> SplitSetEntry(std::string_view entry, ReadContext& conte
 /// the origin is recorded with line 0.
 void ApplySetValue(const Schema& schema, const SetEntry& entry, void* object, ReadScope& scope);
 
-/// The expectation for a --set path that names no key of `schema` (see
-/// UnknownNameExpectation); `what` is used when the path names a table or section itself.
+/// The expectation for a --set path that names no key of `schema`: the path is followed
+/// through the sections (and into a table's own keys) to its first unknown name, then as
+/// UnknownNameExpectation.
 std::string UnknownSetPathExpectation(const Schema& schema, std::string_view path);
 
 }  // namespace sixdof

@@ -30,9 +30,9 @@ enum class ValueKind {
 };
 
 /// A value between the tree and a spec struct. std::monostate: not set (an optional key).
-using InputValue = std::variant<std::monostate, double, std::int64_t, bool, std::string,
-                                std::vector<double>, std::vector<std::string>,
-                                std::vector<std::vector<double>>>;
+using InputValue =
+    std::variant<std::monostate, double, std::int64_t, bool, std::string, std::vector<double>,
+                 std::vector<std::string>, std::vector<std::vector<double>>>;
 
 /// A condition on a number (each element of a list) that the reader applies.
 struct ValueCheck {

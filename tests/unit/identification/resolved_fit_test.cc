@@ -21,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 bool SameMeasurements(const MeasurementSet& a, const MeasurementSet& b) {
   const auto same = [](const std::vector<double>& x, const std::vector<double>& y) {
     return std::equal(x.begin(), x.end(), y.begin(), y.end(), [](double u, double v) {
@@ -52,7 +51,7 @@ TEST_P(ShippedFit, ResolvedCopyReadsBackTheSameSpec) {
   ASSERT_EQ(again.flights.size(), spec.flights.size());
   for (std::size_t i = 0; i < spec.flights.size(); ++i) {
     EXPECT_EQ(JoinItems(DifferingPaths(ProblemSchema(), &spec.flights[i].problem,
-                                  &again.flights[i].problem)),
+                                       &again.flights[i].problem)),
               "");
     EXPECT_TRUE(SameMeasurements(spec.flights[i].measurements, again.flights[i].measurements));
     EXPECT_EQ(again.flights[i].sigma, spec.flights[i].sigma);
@@ -65,7 +64,8 @@ TEST_P(ShippedFit, ResolvedCopyReadsBackTheSameSpec) {
   other.options.loss_scale += 1.0;
   other.flights.front().sigma.begin()->second *= 2.0;
   other.flights.front().problem.vehicle.mass_kg *= 2.0;
-  EXPECT_EQ(JoinItems(DifferingFitPaths(spec, other)), "fit.loss_scale flight[1].sigma flight[1].base.vehicle.mass_kg ");
+  EXPECT_EQ(JoinItems(DifferingFitPaths(spec, other)),
+            "fit.loss_scale flight[1].sigma flight[1].base.vehicle.mass_kg ");
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ShippedFit, ::testing::Values("spark_range", "gps_coast"));
@@ -89,22 +89,22 @@ std::string Messages(const fs::path& dir) {
 
 // Line numbers matter: the tests check them.
 const std::string kInlineFlight =
-    "[[flight]]\n"                     // 1
-    "measurements = \"m.csv\"\n"       // 2
-    "[flight.base.vehicle]\n"          // 3
-    "mass_kg = 1\n"                    // 4
-    "inertia_x_kgm2 = 1\n"             // 5
-    "inertia_y_kgm2 = 1\n"             // 6
-    "inertia_z_kgm2 = 1\n"             // 7
-    "[flight.base.aero]\n"             // 8
-    "reference_area_m2 = 0.01\n"       // 9
-    "drag_coefficient = 0.3\n"         // 10
-    "[flight.base.initial]\n"          // 11
-    "altitude_m = 1000\n"              // 12
-    "velocity_east_mps = 100\n"        // 13
-    "[flight.base.termination]\n"      // 14
-    "time_s = 2\n"                     // 15
-    "[[parameter]]\n"                  // 16
+    "[[flight]]\n"                         // 1
+    "measurements = \"m.csv\"\n"           // 2
+    "[flight.base.vehicle]\n"              // 3
+    "mass_kg = 1\n"                        // 4
+    "inertia_x_kgm2 = 1\n"                 // 5
+    "inertia_y_kgm2 = 1\n"                 // 6
+    "inertia_z_kgm2 = 1\n"                 // 7
+    "[flight.base.aero]\n"                 // 8
+    "reference_area_m2 = 0.01\n"           // 9
+    "drag_coefficient = 0.3\n"             // 10
+    "[flight.base.initial]\n"              // 11
+    "altitude_m = 1000\n"                  // 12
+    "velocity_east_mps = 100\n"            // 13
+    "[flight.base.termination]\n"          // 14
+    "time_s = 2\n"                         // 15
+    "[[parameter]]\n"                      // 16
     "path = \"aero.drag_coefficient\"\n";  // 17
 
 std::string Replace(const std::string& text, const std::string& from, const std::string& to) {
@@ -117,11 +117,13 @@ TEST(FitFileSchema, InlineFlightProblemKeepsItsLines) {
   ASSERT_EQ(spec.flights.size(), 1u);
   EXPECT_EQ(spec.flights[0].problem.aero.drag_coefficient, 0.3);
   EXPECT_EQ(spec.parameters[0].initial, std::vector<double>{0.3});
-  const fs::path bad = FitFolder("fit_inline_bad", Replace(kInlineFlight, "mass_kg = 1", "mass_kg = -1"));
-  EXPECT_EQ(Messages(bad),
-            (bad / "fit.toml").string() + ":4: flight[1].base.vehicle.mass_kg = -1.0: expected > 0 "
-                                          "(kg)");
-  const fs::path typo = FitFolder("fit_inline_typo", Replace(kInlineFlight, "altitude_m = 1000", "altitud_m = 1000"));
+  const fs::path bad =
+      FitFolder("fit_inline_bad", Replace(kInlineFlight, "mass_kg = 1", "mass_kg = -1"));
+  EXPECT_EQ(Messages(bad), (bad / "fit.toml").string() +
+                               ":4: flight[1].base.vehicle.mass_kg = -1.0: expected > 0 "
+                               "(kg)");
+  const fs::path typo =
+      FitFolder("fit_inline_typo", Replace(kInlineFlight, "altitude_m = 1000", "altitud_m = 1000"));
   EXPECT_NE(Messages(typo).find("fit.toml:12: flight[1].base.initial.altitud_m = 1000: expected "
                                 "one of: type, time_s, latitude_deg, longitude_deg, altitude_m,"),
             std::string::npos)
@@ -131,9 +133,9 @@ TEST(FitFileSchema, InlineFlightProblemKeepsItsLines) {
 }
 
 TEST(FitFileSchema, UnknownKeysInEveryTableAndMissingTables) {
-  const fs::path dir = FitFolder("fit_unknown",
-                                 Replace(kInlineFlight, "measurements = \"m.csv\"", "measurments = \"m.csv\"") +
-                                     "lowr = 0\n[sigma]\naoa_dg = 0.1\n");
+  const fs::path dir = FitFolder(
+      "fit_unknown", Replace(kInlineFlight, "measurements = \"m.csv\"", "measurments = \"m.csv\"") +
+                         "lowr = 0\n[sigma]\naoa_dg = 0.1\n");
   const std::string e = Messages(dir);
   EXPECT_NE(e.find("fit.toml:1: flight[1].measurements (missing): expected a measurement file "
                    "(CSV); required"),
@@ -148,7 +150,8 @@ TEST(FitFileSchema, UnknownKeysInEveryTableAndMissingTables) {
                    "initial, lower, upper; did you mean parameter[1].lower?"),
             std::string::npos)
       << e;
-  EXPECT_NE(e.find("fit.toml:20: sigma.aoa_dg = 0.1: expected an observable"), std::string::npos) << e;
+  EXPECT_NE(e.find("fit.toml:20: sigma.aoa_dg = 0.1: expected an observable"), std::string::npos)
+      << e;
   EXPECT_NE(e.find("did you mean sigma.aoa_deg?"), std::string::npos) << e;
   EXPECT_NE(Messages(FitFolder("fit_no_parameter", "[[flight]]\nmeasurements = \"m.csv\"\n"))
                 .find("fit.toml: parameter (missing): expected one or more [[parameter]] tables "

@@ -17,20 +17,20 @@ const InputNode& Member(const InputNode& table, const std::string& key) {
 }
 
 constexpr const char* kText =
-    "title = \"run é\"\n"                 // 1
-    "[vehicle]\n"                         // 2
-    "mass_kg = 1_000.5  # comment\n"      // 3
-    "count = 7\n"                         // 4
-    "[aero.cx]\n"                         // 5
-    "mach = [\n"                          // 6
-    "  0.5,\n"                            // 7
-    "  2,\n"                              // 8
-    "]\n"                                 // 9
-    "[[item]]\n"                          // 10
-    "flag = true\n"                       // 11
-    "[[item]]\n"                          // 12
-    "when = 1979-05-27\n"                 // 13
-    "inline = { b = 2, a = \"x\" }\n";    // 14
+    "title = \"run é\"\n"               // 1
+    "[vehicle]\n"                       // 2
+    "mass_kg = 1_000.5  # comment\n"    // 3
+    "count = 7\n"                       // 4
+    "[aero.cx]\n"                       // 5
+    "mach = [\n"                        // 6
+    "  0.5,\n"                          // 7
+    "  2,\n"                            // 8
+    "]\n"                               // 9
+    "[[item]]\n"                        // 10
+    "flag = true\n"                     // 11
+    "[[item]]\n"                        // 12
+    "when = 1979-05-27\n"               // 13
+    "inline = { b = 2, a = \"x\" }\n";  // 14
 
 TEST(InputDocument, TablesArraysAndScalarsWithLinesAndTextAsWritten) {
   const InputDocument document = ParseInputDocument(kText, "case.toml");

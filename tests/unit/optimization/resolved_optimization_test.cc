@@ -56,30 +56,30 @@ INSTANTIATE_TEST_SUITE_P(All, ShippedOptimization,
 
 // Line numbers matter: the tests check them.
 constexpr const char* kInline =
-    "[optimization]\n"                      // 1
-    "name = \"t\"\n"                        // 2
-    "[base.vehicle]\n"                      // 3
-    "mass_kg = 14.59\n"                     // 4
-    "inertia_x_kgm2 = 4.88\n"               // 5
-    "inertia_y_kgm2 = 4.88\n"               // 6
-    "inertia_z_kgm2 = 4.88\n"               // 7
-    "[base.aero]\n"                         // 8
-    "reference_area_m2 = 0.0182\n"          // 9
-    "drag_coefficient = 0.1\n"              // 10
-    "[base.initial]\n"                      // 11
-    "altitude_m = 1000.0\n"                 // 12
-    "velocity_east_mps = 100.0\n"           // 13
-    "[base.termination]\n"                  // 14
-    "time_s = 1.0\n"                        // 15
-    "[[variables]]\n"                       // 16
+    "[optimization]\n"                        // 1
+    "name = \"t\"\n"                          // 2
+    "[base.vehicle]\n"                        // 3
+    "mass_kg = 14.59\n"                       // 4
+    "inertia_x_kgm2 = 4.88\n"                 // 5
+    "inertia_y_kgm2 = 4.88\n"                 // 6
+    "inertia_z_kgm2 = 4.88\n"                 // 7
+    "[base.aero]\n"                           // 8
+    "reference_area_m2 = 0.0182\n"            // 9
+    "drag_coefficient = 0.1\n"                // 10
+    "[base.initial]\n"                        // 11
+    "altitude_m = 1000.0\n"                   // 12
+    "velocity_east_mps = 100.0\n"             // 13
+    "[base.termination]\n"                    // 14
+    "time_s = 1.0\n"                          // 15
+    "[[variables]]\n"                         // 16
     "path = \"initial.velocity_east_mps\"\n"  // 17
-    "lower = 50.0\n"                        // 18
-    "upper = 150.0\n"                       // 19
-    "[[objective]]\n"                       // 20
-    "metric = \"range_m\"\n"                // 21
-    "[[constraints]]\n"                     // 22
-    "metric = \"peak_total_aoa_deg\"\n"     // 23
-    "upper = 5.0\n";                        // 24
+    "lower = 50.0\n"                          // 18
+    "upper = 150.0\n"                         // 19
+    "[[objective]]\n"                         // 20
+    "metric = \"range_m\"\n"                  // 21
+    "[[constraints]]\n"                       // 22
+    "metric = \"peak_total_aoa_deg\"\n"       // 23
+    "upper = 5.0\n";                          // 24
 
 std::string Replace(const std::string& text, const std::string& from, const std::string& to) {
   return testing::ReplaceFirst(text, from, to);
@@ -135,10 +135,11 @@ TEST(OptimizationFile, UnknownKeysInArrayItemsAndSolverOptions) {
   EXPECT_EQ(ParseOptimization(Replace(kInline, "[[objective]]", "[objective]"), "dir/opt.toml")
                 .objective.size(),
             1u);
-  EXPECT_EQ(Messages(std::string(kInline) + "[solver]\nmultistart = 0\n[solver.options]\nmu = [1]\n"),
-            "dir/opt.toml:26: solver.multistart = 0: expected an integer >= 1\n"
-            "dir/opt.toml:28: solver.options.mu = [1]: expected a number, an integer, a string "
-            "or true/false\n");
+  EXPECT_EQ(
+      Messages(std::string(kInline) + "[solver]\nmultistart = 0\n[solver.options]\nmu = [1]\n"),
+      "dir/opt.toml:26: solver.multistart = 0: expected an integer >= 1\n"
+      "dir/opt.toml:28: solver.options.mu = [1]: expected a number, an integer, a string "
+      "or true/false\n");
 }
 
 }  // namespace
