@@ -1,6 +1,6 @@
 #pragma once
 // `sixdof deck DECK.dat [--out DIR] [--tape FILE] [--to-toml]`: runs a card deck of the 1964
-// program (problem/legacy_deck.h) unchanged, one output folder per run, or writes the
+// program (legacy/legacy_deck.h) unchanged, one output folder per run, or writes the
 // equivalent problem files.
 
 #include <string>
