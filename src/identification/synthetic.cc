@@ -57,7 +57,10 @@ double GaussianNoise::Next() {
   return radius * std::cos(angle);
 }
 
-MeasurementSet SampleMeasurements(const ProblemSpec& spec, const SyntheticOptions& o) {
+namespace {
+
+/// Every flag checked; InputError listing the issues. Returns the sampling window.
+std::pair<double, double> CheckOptions(const ProblemSpec& spec, const SyntheticOptions& o) {
   const std::size_t n = o.columns.size();
   std::vector<InputIssue> issues;
   Check(n > 0, &issues, "--columns", "", "one or more observables (trajectory.csv column names)");
@@ -94,6 +97,14 @@ MeasurementSet SampleMeasurements(const ProblemSpec& spec, const SyntheticOption
               FormatNumber(count) + "; --max-samples raises the limit)");
   }
   if (!issues.empty()) throw InputError(std::move(issues));
+  return {start, end};
+}
+
+}  // namespace
+
+MeasurementSet SampleMeasurements(const ProblemSpec& spec, const SyntheticOptions& o) {
+  const std::size_t n = o.columns.size();
+  const auto [start, end] = CheckOptions(spec, o);
 
   // Sample times per column, merged into rows.
   std::vector<std::vector<double>> column_times(n);

@@ -1,0 +1,152 @@
+// The structure README's Design section states, checked against the code:
+//  - the layer line ("core -> math -> ..."): a folder of src/ and include/sixdof/ includes only
+//    from folders to its left (and itself);
+//  - no file in src/ or include/ over 400 lines, except the key registries (data tables);
+//  - no function over 80 lines (a function: a definition starting in column 0 of a .cc file,
+//    to its closing brace in column 0; the code is formatted that way).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/reference.h"
+
+namespace sixdof {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Files allowed over 400 lines: data tables of keys (one entry per key). None today.
+const std::set<std::string> kLongDataTables = {};
+/// Functions allowed over 80 lines (file:line of their first line is not stable, so by file):
+/// the problem's key registry, one entry per key of problems/FORMAT.md.
+const std::set<std::string> kLongDataFunctions = {"src/problem/problem_registry.cc"};
+
+constexpr int kMaxFileLines = 400;
+constexpr int kMaxFunctionLines = 80;
+
+std::vector<std::string> Lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// folder -> level, from README's layer line.
+std::map<std::string, int> Layers() {
+  std::map<std::string, int> level;
+  for (const std::string& line : Lines(testing::SourceDir() / "README.md")) {
+    if (line.rfind("    core -> ", 0) != 0) continue;
+    std::stringstream levels(line);
+    std::string token;
+    int depth = 0;
+    while (levels >> token) {
+      if (token == "->") {
+        ++depth;
+        continue;
+      }
+      if (!token.empty() && token.back() == ',') token.pop_back();
+      level[token] = depth;
+    }
+  }
+  return level;
+}
+
+std::vector<fs::path> SourceFiles() {
+  std::vector<fs::path> files;
+  for (const char* root : {"src", "include"}) {
+    for (const auto& e : fs::recursive_directory_iterator(testing::SourceDir() / root)) {
+      const std::string ext = e.path().extension().string();
+      if (e.is_regular_file() && (ext == ".cc" || ext == ".h")) files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// The layer folder of a source file: src/<folder>/... or include/sixdof/<folder>/...
+std::string FolderOf(const fs::path& file) {
+  const fs::path rel = fs::relative(file, testing::SourceDir());
+  auto it = rel.begin();
+  const std::string root = (*it++).string();
+  if (root == "include") ++it;  // sixdof
+  return it->string();
+}
+
+TEST(Architecture, IncludesFollowTheLayersOfReadme) {
+  const std::map<std::string, int> level = Layers();
+  ASSERT_GT(level.size(), 8u) << "no layer line `    core -> ...` in README.md";
+  const std::regex include(R"(^#include\s+\"(?:sixdof/)?([a-z_]+)/)");
+  int checked = 0;
+  for (const fs::path& file : SourceFiles()) {
+    const std::string folder = FolderOf(file);
+    ASSERT_TRUE(level.contains(folder)) << file << ": folder " << folder << " is not in README's layer line";
+    const std::vector<std::string> lines = Lines(file);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      std::smatch m;
+      if (!std::regex_search(lines[i], m, include)) continue;
+      const std::string target = m[1];
+      ++checked;
+      ASSERT_TRUE(level.contains(target)) << file << ":" << i + 1 << ": includes unknown folder " << target;
+      EXPECT_TRUE(target == folder || level.at(target) < level.at(folder))
+          << file.string() << ":" << i + 1 << ": " << folder << " includes " << target
+          << ", which is not to its left in README's layer line";
+    }
+  }
+  EXPECT_GT(checked, 300);
+}
+
+TEST(Architecture, NoFileOver400Lines) {
+  for (const fs::path& file : SourceFiles()) {
+    const std::string rel = fs::relative(file, testing::SourceDir()).generic_string();
+    const int lines = static_cast<int>(Lines(file).size());
+    if (kLongDataTables.contains(rel)) continue;
+    EXPECT_LE(lines, kMaxFileLines) << rel << " has " << lines << " lines";
+  }
+}
+
+TEST(Architecture, NoFunctionOver80Lines) {
+  const std::regex opening(R"(^[A-Za-z].*\)\s*(const)?\s*(noexcept)?\s*(override)?\s*\{\s*$|^[A-Za-z].*\)\s*:\s.*$)");
+  int functions = 0;
+  std::string longest;
+  int longest_lines = 0;
+  for (const fs::path& file : SourceFiles()) {
+    if (file.extension() != ".cc") continue;
+    const std::vector<std::string> lines = Lines(file);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const std::string& l = lines[i];
+      if (l.rfind("namespace", 0) == 0 || l.rfind("struct", 0) == 0 || l.rfind("class", 0) == 0 ||
+          l.rfind("enum", 0) == 0 || l.rfind("extern", 0) == 0 || !std::regex_match(l, opening)) {
+        continue;
+      }
+      std::size_t end = i + 1;
+      while (end < lines.size() && lines[end].rfind("}", 0) != 0) ++end;
+      const int length = static_cast<int>(end - i + 1);
+      ++functions;
+      const std::string where = fs::relative(file, testing::SourceDir()).generic_string() + ":" +
+                                std::to_string(i + 1);
+      if (length > longest_lines && !kLongDataFunctions.contains(
+                                        fs::relative(file, testing::SourceDir()).generic_string())) {
+        longest_lines = length;
+        longest = where;
+      }
+      const std::string file_name = fs::relative(file, testing::SourceDir()).generic_string();
+      if (!kLongDataFunctions.contains(file_name)) {
+        EXPECT_LE(length, kMaxFunctionLines) << where << ": a function of " << length << " lines";
+      }
+      i = end;
+    }
+  }
+  std::printf("%d functions; the longest: %d lines at %s\n", functions, longest_lines, longest.c_str());
+  EXPECT_GT(functions, 300);
+}
+
+}  // namespace
+}  // namespace sixdof
