@@ -2,6 +2,7 @@
 
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
+#include "sixdof/identification/fit_schema.h"
 #include "sixdof/problem/write_problem.h"
 #include "sixdof/problem/write_results.h"
 #include "sixdof/study/run_problem.h"
@@ -119,6 +120,7 @@ std::string FormatResidualsCsv(const FitSpec& spec, const FitSummary& s) {
 
 void AddFitFiles(const FitSpec& spec, const FitSummary& summary, OutputSet* out) {
   out->Add("fit.json", FormatFitJson(spec, summary));
+  out->Add("fit.resolved.toml", FormatResolvedFit(spec));
   if (summary.termination == "FAILURE") return;
   out->Add("residuals.csv", FormatResidualsCsv(spec, summary));
   for (std::size_t f = 0; f < spec.flights.size(); ++f) {

@@ -1,5 +1,6 @@
 #include "sixdof/optimization/write_optimization.h"
 
+#include "sixdof/optimization/optimization_schema.h"
 #include "sixdof/problem/write_problem.h"
 #include "sixdof/problem/write_results.h"
 #include "sixdof/study/run_problem.h"
@@ -18,6 +19,7 @@ OptimizationReport AddOptimizationFiles(const DesignProblem& problem, const Opti
   report.exact_before = ExactMetrics(problem, initial.scenario.model, initial.result);
   report.exact_after = ExactMetrics(problem, optimal.scenario.model, optimal.result);
 
+  out->Add("optimization.resolved.toml", FormatResolvedOptimization(spec));
   out->Add("optimization.csv", FormatOptimizationCsv(problem, result));
   out->Add("optimum.toml", FormatResolvedProblem(optimal_spec));
   out->Add("trajectory.csv", FormatTrajectoryCsv(optimal.scenario.model, optimal.result));

@@ -24,7 +24,8 @@ std::string FormatFitJson(const FitSpec& spec, const FitSummary& summary);
 /// sigma_source ("given" or "estimated").
 std::string FormatResidualsCsv(const FitSpec& spec, const FitSummary& summary);
 
-/// fit.json; unless the solver failed, residuals.csv and flights/<name>/{fitted.toml,
+/// fit.json and fit.resolved.toml (the fit file with every default, flights' problems inline);
+/// unless the solver failed, residuals.csv and flights/<name>/{fitted.toml,
 /// trajectory.csv} (the flight's own output sampling).
 void AddFitFiles(const FitSpec& spec, const FitSummary& summary, OutputSet* out);
 

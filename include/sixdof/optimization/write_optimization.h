@@ -1,6 +1,7 @@
 #pragma once
 // The result files of `sixdof optimize`: the initial and the optimal design flown once more in
-// double (study/run_problem.h), then optimization.json, optimization.csv, optimum.toml, the
+// double (study/run_problem.h), then optimization.json, optimization.csv,
+// optimization.resolved.toml (the file with every default, base problem inline), optimum.toml, the
 // optimal trajectory.csv and summary.json, trajectory_initial.csv, plots/total_aoa.svg and
 // plots/convergence.svg (optimization_output.h formats them).
 
