@@ -28,9 +28,11 @@ void SetUpDeckCommand(CLI::App& app, DeckOptions& options) {
   deck->add_flag("--to-toml", options.to_toml,
                  "Write the equivalent problem files instead of running");
   deck->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddInputPolicyFlags(deck, options.input);
 }
 
 int RunDeckCommand(const DeckOptions& options) {
+  ApplyInputPolicy(options.input);
   const LegacyDeck deck = LoadLegacyDeck(options.deck_file, options.tape_file);
   const std::filesystem::path out =
       options.out_dir.empty()

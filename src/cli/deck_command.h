@@ -7,9 +7,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 namespace sixdof::cli {
 
 struct DeckOptions {
+  InputPolicyFlags input;  ///< --allow-outside-paths, --max-input-bytes
   std::string deck_file;
   std::string out_dir;    ///< default results/<deck file stem>/
   std::string tape_file;  ///< TAPER job for an ITAB != 0 deck without its own

@@ -66,9 +66,11 @@ void SetUpFitCommand(CLI::App& app, FitCommandOptions& options) {
   cmd->add_option("--threads", options.threads, "Ceres threads (default 1: reproducible bits)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddInputPolicyFlags(cmd, options.input);
 }
 
 int RunFitCommand(const FitCommandOptions& options) {
+  ApplyInputPolicy(options.input);
   // Ceres reports through glog (e.g. "Terminating: Residual and Jacobian evaluation failed");
   // everything it says is in the summary and fit.json, so its log lines are not repeated.
   FLAGS_minloglevel = google::GLOG_FATAL;

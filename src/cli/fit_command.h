@@ -11,9 +11,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 namespace sixdof::cli {
 
 struct FitCommandOptions {
+  InputPolicyFlags input;  ///< --allow-outside-paths, --max-input-bytes
   std::string fit_file;
   std::string out_dir;
   std::string solver;      ///< overrides [fit] solver: levenberg_marquardt or dogleg

@@ -22,6 +22,7 @@
 
 int main(int argc, char** argv) {
   using namespace sixdof::cli;
+  sixdof::InstallInterruptHandlers();  // first: a signal during start-up is a stop request too
   CLI::App app{"sixdof: six-degree-of-freedom trajectories of unpowered rigid bodies near a "
                "rotating Earth (after NOLTR 64-225), with design optimization and "
                "aerodynamic identification."};
@@ -60,7 +61,6 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitInputError;
   }
-  sixdof::InstallInterruptHandlers();
   try {
     if (app.got_subcommand("run")) return RunRunCommand(run_options);
     if (app.got_subcommand("deck")) return RunDeckCommand(deck_options);

@@ -41,9 +41,11 @@ void SetUpMeasureCommand(CLI::App& app, MeasureOptions& options) {
                   "Override a problem scalar by its dotted TOML path (repeatable)")
       ->take_last()->allow_extra_args(false);
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddInputPolicyFlags(cmd, options.input);
 }
 
 int RunMeasureCommand(const MeasureOptions& options) {
+  ApplyInputPolicy(options.input);
   const ProblemSpec spec = LoadProblem(options.problem_file, options.set_overrides);
   ValidateProblem(spec);
   SyntheticOptions o;

@@ -12,9 +12,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 namespace sixdof::cli {
 
 struct MeasureOptions {
+  InputPolicyFlags input;  ///< --allow-outside-paths, --max-input-bytes
   std::string problem_file;
   std::string out_file;
   std::vector<std::string> columns;

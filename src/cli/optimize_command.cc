@@ -134,9 +134,11 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
       ->take_last()
       ->allow_extra_args(false);
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddInputPolicyFlags(cmd, options.input);
 }
 
 int RunOptimizeCommand(const OptimizeOptions& options) {
+  ApplyInputPolicy(options.input);
   const auto clock_start = std::chrono::steady_clock::now();
   OptimizationSpec spec = LoadOptimization(options.file, options.set_overrides, options.algorithm);
   ApplyOverrides(options, spec);

@@ -7,9 +7,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 namespace sixdof::cli {
 
 struct OptimizeOptions {
+  InputPolicyFlags input;  ///< --allow-outside-paths, --max-input-bytes
   std::string file;
   std::string out_dir;  ///< default results/<folder of the optimization file>/
   std::string algorithm;

@@ -56,9 +56,11 @@ void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
                 "Also write resonance.csv (linear theory along the trajectory) and the "
                 "resonance crossings in summary.json (as [analysis] resonance = true)");
   run->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddInputPolicyFlags(run, options.input);
 }
 
 int RunRunCommand(const RunCommandOptions& options) {
+  ApplyInputPolicy(options.input);
   ProblemSpec spec = LoadProblem(options.problem_file, options.set_overrides);
   ValidateProblem(spec);
   const std::filesystem::path out =

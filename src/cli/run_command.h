@@ -6,9 +6,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 namespace sixdof::cli {
 
 struct RunCommandOptions {
+  InputPolicyFlags input;  ///< --allow-outside-paths, --max-input-bytes
   std::string problem_file;
   std::string out_dir;  ///< default results/<problem file stem>/
   std::vector<std::string> set_overrides;

@@ -1,9 +1,12 @@
 #pragma once
 // CLI11 validators shared by the subcommands' flags.
 
+#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "sixdof/input/input_file.h"
 
 namespace sixdof::cli {
 
@@ -14,6 +17,26 @@ inline CLI::Validator NonEmpty() {
         return value.empty() ? std::string("a folder or file name, not an empty string") : std::string();
       },
       "NONEMPTY");
+}
+
+/// --allow-outside-paths and --max-input-bytes (input/input_file.h) on a subcommand that reads
+/// input files; the command applies them with ApplyInputPolicy before reading anything.
+struct InputPolicyFlags {
+  bool allow_outside_paths = false;
+  std::uintmax_t max_input_bytes = InputPolicy{}.max_file_bytes;
+};
+
+inline void AddInputPolicyFlags(CLI::App* command, InputPolicyFlags& flags) {
+  command->add_flag("--allow-outside-paths", flags.allow_outside_paths,
+                    "Let file references inside input files (tables, problems, measurements) "
+                    "point outside the referring file's folder");
+  command->add_option("--max-input-bytes", flags.max_input_bytes,
+                      "Largest input file read (default 67108864: 64 MiB)")
+      ->check(CLI::PositiveNumber);
+}
+
+inline void ApplyInputPolicy(const InputPolicyFlags& flags) {
+  SetInputPolicy({flags.allow_outside_paths, flags.max_input_bytes});
 }
 
 }  // namespace sixdof::cli

@@ -68,16 +68,8 @@ void OutputSet::Lock() {
   if (lock_fd_ >= 0) return;
   const fs::path dir = dir_.empty() ? fs::path(".") : dir_;
   std::error_code error;
-  const bool existed = fs::exists(dir, error);
-  if (existed && !fs::is_directory(dir, error)) {
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
     throw OutputFolderError(dir.string() + ": the output folder is a file; choose a folder with --out");
-  }
-  if (existed && ownership_ == Ownership::kFolder && !fs::exists(dir / kOutputManifest, error) &&
-      !fs::is_empty(dir, error)) {
-    throw OutputFolderError(dir.string() +
-                            ": the output folder is not empty and holds no sixdof result (no " +
-                            kOutputManifest + "); nothing was written. Choose a new or empty "
-                            "folder with --out");
   }
   fs::create_directories(dir);
   lock_fd_ = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -89,6 +81,16 @@ void OutputSet::Lock() {
     lock_fd_ = -1;
     throw OutputFolderError(dir.string() + ": another sixdof process is writing to this output "
                             "folder; wait for it to finish or choose another folder with --out");
+  }
+  // Ownership, under the lock (another writer's temporaries are never seen half-done).
+  if (ownership_ == Ownership::kFolder && !fs::exists(dir / kOutputManifest, error) &&
+      !fs::is_empty(dir, error)) {
+    close(lock_fd_);
+    lock_fd_ = -1;
+    throw OutputFolderError(dir.string() +
+                            ": the output folder is not empty and holds no sixdof result (no " +
+                            kOutputManifest + "); nothing was written. Choose a new or empty "
+                            "folder with --out");
   }
 }
 

@@ -55,15 +55,27 @@ void CheckTimes(const FitFlight& f) {
 void LoadFlight(FlightInput& in, const std::filesystem::path& base_dir, ReadScope& item) {
   FitFlight& f = in.flight;
   const std::string& file = item.context().file();
+  // References resolve in base_dir (the fit file's folder when read from a file).
+  const std::filesystem::path referring = base_dir / std::filesystem::path(file).filename();
   if (in.base != nullptr) {
     f.problem = ReadProblemTree(*in.base, file, in.set, item.Path("base."));
     f.problem_file = file + " [" + item.Path("base") + "]";
     ValidateProblemTree(f.problem, item.Path("base."));
   } else {
-    f.problem = LoadProblem(base_dir / f.problem_file, in.set);
+    const ResolvedReference problem = ResolveInputReference(referring, f.problem_file);
+    if (problem.refused) {
+      item.Issue("problem", *problem.refused, QuoteTomlString(f.problem_file));
+      return;
+    }
+    f.problem = LoadProblem(problem.path, in.set);
     ValidateProblem(f.problem);
   }
-  f.measurements = ReadMeasurements(base_dir / f.measurements_file);
+  const ResolvedReference measurements = ResolveInputReference(referring, f.measurements_file);
+  if (measurements.refused) {
+    item.Issue("measurements", *measurements.refused, QuoteTomlString(f.measurements_file));
+    return;
+  }
+  f.measurements = ReadMeasurements(measurements.path);
   CheckTimes(f);
 }
 

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/input_file.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/problem/problem_schema.h"
 #include "sixdof/simulation/output_row.h"
@@ -114,16 +115,7 @@ std::vector<std::string_view> ObservableColumnNames() {
 bool IsAngleColumn(std::string_view name) { return name.ends_with("_deg"); }
 
 MeasurementSet ReadMeasurements(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::error_code error;
-  if (!in || std::filesystem::is_directory(file, error)) {
-    throw InputError(InputIssue{file.string(), "", 0, "",
-                                std::filesystem::exists(file, error)
-                                    ? "a readable measurement file (CSV)"
-                                    : "an existing measurement file (CSV)"});
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return ParseMeasurements(text, file.string());
+  return ParseMeasurements(ReadInputFile(file, "measurement file (CSV)"), file.string());
 }
 
 namespace {

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/input_file.h"
 #include "sixdof/problem/table_io.h"
 #include "legacy/deck_cards.h"
 #include "legacy/deck_to_spec.h"
@@ -151,17 +152,7 @@ int ReadYCards(const Cards& cards, const Job& job, int card, DeckRun* run) {
 }
 
 std::string ReadFileText(const std::filesystem::path& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    throw InputError(InputIssue{path.string(), "", 0, "",
-                                std::string("a readable ") + what +
-                                    (std::filesystem::exists(path, ec) ? " (it cannot be opened)"
-                                                                       : " (not found)")});
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  return ReadInputFile(path, what);
 }
 
 }  // namespace

@@ -35,10 +35,13 @@ bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides,
       scope.Issue("optimization.problem",
                   "either optimization.problem or an inline [base] problem, not both");
     } else if (file_given) {
-      std::filesystem::path path(spec.base_source);
-      if (path.is_relative()) path = std::filesystem::path(file).parent_path() / path;
-      spec.base_source = path.lexically_normal().string();
-      base = LoadProblem(path, overrides);
+      const ResolvedReference reference = ResolveInputReference(file, spec.base_source);
+      spec.base_source = reference.path.string();
+      if (reference.refused) {
+        scope.Issue("optimization.problem", *reference.refused);
+      } else {
+        base = LoadProblem(reference.path, overrides);
+      }
     } else if (inline_base != nullptr) {
       spec.base_source = file + " [base]";
       base = ReadProblemTree(*inline_base, file, overrides, "base.");

@@ -1,6 +1,7 @@
 #include "sixdof/problem/table_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <utility>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/input_file.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/input/fortran_fields.h"
 #include "problem/table_build.h"
@@ -69,15 +71,24 @@ std::vector<std::string> SplitCsv(std::string_view line) {
   return cells;
 }
 
+/// A header cell that can be a column name: letters, digits and '_', at most 64 characters.
+bool LooksLikeColumnName(const std::string& cell) {
+  return !cell.empty() && cell.size() <= 64 &&
+         std::all_of(cell.begin(), cell.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+}
+
+/// The header's column names for a message. A line that is not a header of names (another
+/// kind of file given as a table) is not echoed: messages never show a foreign file's content.
 std::string ListColumns(const std::vector<std::string>& header) {
-  std::string text;
+  if (!std::all_of(header.begin(), header.end(), LooksLikeColumnName)) {
+    return "the first line is not a header of column names: is this a CSV table?";
+  }
+  std::string text = "columns: ";
   for (std::size_t i = 0; i < header.size(); ++i) text += (i > 0 ? ", " : "") + header[i];
   return text;
 }
 
 constexpr std::size_t kMaxIssues = 20;
-
-
 
 }  // namespace
 
@@ -90,17 +101,7 @@ Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_n
     throw InputError(InputIssue{path, table_name, 0, std::to_string(n_axes) + " axis columns",
                                 "1 to " + std::to_string(kMaxTableDimension) + " axis columns"});
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const bool exists = std::filesystem::exists(file, ec);
-    throw InputError(InputIssue{path, table_name, 0, "",
-                                exists ? "a readable CSV file (it cannot be opened)"
-                                       : "an existing CSV file (not found)"});
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = ReadInputFile(file, "CSV table file");
   const std::vector<std::string_view> lines = SplitLines(text);
 
   // Header.
@@ -131,11 +132,11 @@ Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_n
     const auto first = std::find(header.begin(), header.end(), wanted[w]);
     if (first == header.end()) {
       issues.push_back({path, key, header_line, "",
-                        "a column named '" + wanted[w] + "' in the header (columns: " +
+                        "a column named '" + wanted[w] + "' in the header (" +
                             ListColumns(header) + ")"});
     } else if (std::find(first + 1, header.end(), wanted[w]) != header.end()) {
       issues.push_back({path, key, header_line, wanted[w],
-                        "a column name given once in the header (columns: " +
+                        "a column name given once in the header (" +
                             ListColumns(header) + ")"});
     } else {
       column[w] = static_cast<std::size_t>(first - header.begin());

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "problem/table_section_input.h"
+#include "sixdof/input/input_file.h"
 #include "sixdof/input/read_context.h"
+#include "sixdof/input/value_text.h"
 #include "sixdof/math/table.h"
 #include "sixdof/problem/table_io.h"
 #include "sixdof/problem/table_paths.h"
@@ -31,7 +33,13 @@ std::string Join(const std::vector<std::string>& items) {
 /// when the file cannot be read: ReadTableCsv then reports the problem).
 std::vector<std::string> AxesInHeader(const std::filesystem::path& path,
                                       const std::vector<std::string>& axis_names) {
-  std::ifstream in(path);
+  std::string text;
+  try {
+    text = ReadInputFile(path, "CSV table file");
+  } catch (const InputError&) {
+    return axis_names;  // ReadTableCsv reports it
+  }
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
     const auto first = line.find_first_not_of(" \t\r");
@@ -53,6 +61,20 @@ std::vector<std::string> AxesInHeader(const std::filesystem::path& path,
     break;
   }
   return axis_names;
+}
+
+/// The first non-blank card at or after `card` (1-based), or 0.
+int FirstCardAfter(std::string_view text, int card) {
+  int number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    ++number;
+    const std::string_view line = text.substr(start, end - start);
+    if (number >= card && line.find_first_not_of(" \t\r") != std::string_view::npos) return number;
+    start = end + 1;
+  }
+  return 0;
 }
 
 /// Reads one table section into a TableSpec; issues go to the scope (paths relative to it).
@@ -121,9 +143,12 @@ class SectionCommit {
   }
 
   void ReadFile(TableSpec* out) {
-    std::filesystem::path path(in_.file);
-    if (path.is_relative())
-      path = std::filesystem::path(scope_.context().file()).parent_path() / path;
+    const ResolvedReference reference = ResolveInputReference(scope_.context().file(), in_.file);
+    if (reference.refused) {
+      scope_.IssueAt(scope_.line(), "file", QuoteTomlString(in_.file), *reference.refused);
+      return;
+    }
+    const std::filesystem::path& path = reference.path;
     const bool memtab =
         in_.format == "memtab" || (in_.format.empty() && path.extension() != ".csv");
     out->source = path.string();
@@ -139,15 +164,16 @@ class SectionCommit {
   }
 
   Table ReadMemtab(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      scope_.IssueAt(scope_.line(), "file", in_.file, "an existing, readable MEMTAB card file");
-      return Table();
-    }
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text = ReadInputFile(path, "MEMTAB card file");
     int card = 1;
     Table table =
         ParseMemtabTable(text, path.string(), &card, section_, InterpolationOf(in_.interpolation));
+    if (const int extra = FirstCardAfter(text, card); extra > 0) {
+      scope_.IssueAt(scope_.line(), "file", QuoteTomlString(in_.file),
+                     "a MEMTAB file holding one table (a section reads one; another begins on "
+                     "card " + std::to_string(extra) + " of " + path.string() + ")");
+      return Table();
+    }
     if (table.dimension() > static_cast<int>(axis_names_.size())) {
       scope_.IssueAt(scope_.line(), "file", std::to_string(table.dimension()) + " variables",
                      "a table of at most " + std::to_string(axis_names_.size()) + " variables (" +

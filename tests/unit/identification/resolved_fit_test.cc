@@ -13,6 +13,7 @@
 #include "sixdof/input/schema_writer.h"
 #include "sixdof/problem/problem_schema.h"
 #include "support/input_messages.h"
+#include "support/input_policy.h"
 #include "support/reference.h"
 #include "support/run_command.h"
 
@@ -44,8 +45,11 @@ TEST_P(ShippedFit, ResolvedCopyReadsBackTheSameSpec) {
   const std::string text = FormatResolvedFit(spec);
   EXPECT_EQ(text.find("\nproblem ="), std::string::npos) << text;  // the problems are inline
   EXPECT_NE(text.find("\n[flight.base.vehicle]\n"), std::string::npos) << text;
-  // Read from elsewhere: the measurement files are named by absolute path.
+  // Read from elsewhere: the measurement files are named by absolute path, which the
+  // default policy refuses (--allow-outside-paths).
   const fs::path elsewhere = FreshTempDir("resolved_fit");
+  EXPECT_THROW(ParseFitFile(text, (elsewhere / "fit.resolved.toml").string(), elsewhere), InputError);
+  const AllowOutsidePaths absolute_measurement_paths;
   const FitSpec again = ParseFitFile(text, (elsewhere / "fit.resolved.toml").string(), elsewhere);
   EXPECT_EQ(JoinItems(DifferingFitPaths(spec, again)), "");
   ASSERT_EQ(again.flights.size(), spec.flights.size());

@@ -15,6 +15,7 @@
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
 #include "sixdof/optimization/optimize.h"
+#include "support/input_policy.h"
 #include "support/reference.h"
 
 namespace sixdof {
@@ -23,6 +24,7 @@ namespace {
 std::string Path(const std::string& relative) { return (testing::SourceDir() / relative).string(); }
 
 OptimizationSpec Parse(const std::string& text, const std::vector<std::string>& base_overrides = {}) {
+  const testing::AllowOutsidePaths absolute_problem_paths;  // the texts name problems/ by absolute path
   return ParseOptimization(text, Path("tests/unit/optimization/test_optimize.toml"), base_overrides);
 }
 

@@ -128,7 +128,7 @@ TEST(ReadTableCsvTest, MissingFile) {
   } catch (const InputError& e) {
     ASSERT_EQ(e.issues().size(), 1u);
     EXPECT_EQ(e.issues()[0].file, "/nonexistent/dir/cy.csv");
-    EXPECT_TRUE(Contains(e.issues()[0].expected, "not found"));
+    EXPECT_TRUE(Contains(e.issues()[0].expected, "an existing CSV table file"));
     EXPECT_TRUE(Contains(e.what(), "/nonexistent/dir/cy.csv"));
   }
 }

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "study/hermite_peaks.h"
+#include "support/input_policy.h"
 #include "sixdof/core/scalar.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
@@ -123,6 +124,7 @@ TEST(MetricsTest, JetDerivativesOfEveryKindOfMetricMatchCentralDifferences) {
                              "final:altitude_m"}) {
     constraints += std::string("[[constraints]]\nmetric = \"") + metric + "\"\nupper = 1e9\nstart_time_s = 0.05\n";
   }
+  const testing::AllowOutsidePaths absolute_problem_path;
   DesignProblem problem(ParseOptimization(text + constraints, "inline.toml", {"termination.time_s=0.6"}));
   const std::vector<GradientCheckRow> rows = problem.CheckGradient(problem.InitialPoint());
   ASSERT_FALSE(rows.empty());
