@@ -161,13 +161,12 @@ const char* ToString(ResonanceEventKind kind) {
   return kind == ResonanceEventKind::kCrossing ? "crossing" : "near_approach";
 }
 
-std::vector<ResonanceEvent> FindResonanceEvents(const std::vector<ResonanceRow>& rows,
-                                                const ResonanceBand& band) {
-  std::vector<ResonanceEvent> events;
-  if (rows.size() < 2) return events;
-  const std::size_t n = rows.size();
+namespace {
 
-  // Crossings of sigma = 1 between samples k and k + 1.
+/// Crossings of sigma = 1 between samples k and k + 1.
+void AddCrossings(const std::vector<ResonanceRow>& rows, const ResonanceBand& band,
+                  std::vector<ResonanceEvent>* events) {
+  const std::size_t n = rows.size();
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double a = Sigma(rows[k]) - 1.0, b = Sigma(rows[k + 1]) - 1.0;
     if (std::isnan(a) || std::isnan(b)) continue;
@@ -193,11 +192,15 @@ std::vector<ResonanceEvent> FindResonanceEvents(const std::vector<ResonanceRow>&
     e.passage_ratio = PassageAmplificationRatio(e.kappa);
     e.passage_amplification = e.passage_ratio * e.steady_amplification;
     FillBand(rows, k, k + 1, band, &e);
-    events.push_back(e);
+    events->push_back(e);
   }
+}
 
-  // Band visits (runs of in-band samples) with no crossing next to them.
-  const std::size_t crossings = events.size();
+/// Band visits (runs of in-band samples) with no crossing next to them.
+void AddNearApproaches(const std::vector<ResonanceRow>& rows, const ResonanceBand& band,
+                       std::vector<ResonanceEvent>* events) {
+  const std::size_t n = rows.size();
+  const std::size_t crossings = events->size();
   for (std::size_t k = 0; k < n;) {
     if (!InBand(Sigma(rows[k]), band)) {
       ++k;
@@ -209,7 +212,7 @@ std::vector<ResonanceEvent> FindResonanceEvents(const std::vector<ResonanceRow>&
     const double to = rows[std::min(end + 1, n - 1)][kResTime];
     bool crossed = false;
     for (std::size_t i = 0; i < crossings; ++i)
-      crossed = crossed || (events[i].time_s >= from && events[i].time_s <= to);
+      crossed = crossed || ((*events)[i].time_s >= from && (*events)[i].time_s <= to);
     if (!crossed) {
       std::size_t best = k;
       for (std::size_t j = k; j <= end; ++j)
@@ -225,16 +228,16 @@ std::vector<ResonanceEvent> FindResonanceEvents(const std::vector<ResonanceRow>&
       e.passage_ratio = kNaN;
       e.passage_amplification = rows[best][kResTrimAmplification];
       FillBand(rows, k, end, band, &e);
-      events.push_back(e);
+      events->push_back(e);
     }
     k = end + 1;
   }
+}
 
-  std::stable_sort(events.begin(), events.end(), [](const ResonanceEvent& a, const ResonanceEvent& b) {
-    return a.time_s < b.time_s;
-  });
-  // Peak windows: a crossing from its time to the later of the band exit and u = 3 after it;
-  // a near approach over its band visit; neither beyond the next event.
+/// Peak windows: a crossing from its time to the later of the band exit and u = 3 after it;
+/// a near approach over its band visit; neither beyond the next event.
+void FillPeaks(const std::vector<ResonanceRow>& rows, std::vector<ResonanceEvent>* events_in) {
+  std::vector<ResonanceEvent>& events = *events_in;
   const double t_end = rows.back()[kResTime];
   for (std::size_t i = 0; i < events.size(); ++i) {
     ResonanceEvent& e = events[i];
@@ -247,6 +250,20 @@ std::vector<ResonanceEvent> FindResonanceEvents(const std::vector<ResonanceRow>&
     if (i + 1 < events.size()) end = std::min(end, events[i + 1].time_s);
     FillPeak(rows, start, std::min(end, t_end), &e);
   }
+}
+
+}  // namespace
+
+std::vector<ResonanceEvent> FindResonanceEvents(const std::vector<ResonanceRow>& rows,
+                                                const ResonanceBand& band) {
+  std::vector<ResonanceEvent> events;
+  if (rows.size() < 2) return events;
+  AddCrossings(rows, band, &events);
+  AddNearApproaches(rows, band, &events);
+  std::stable_sort(events.begin(), events.end(), [](const ResonanceEvent& a, const ResonanceEvent& b) {
+    return a.time_s < b.time_s;
+  });
+  FillPeaks(rows, &events);
   return events;
 }
 

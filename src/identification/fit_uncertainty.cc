@@ -44,6 +44,103 @@ Eigen::MatrixXd DenseJacobian(ceres::Problem* problem, const std::vector<double*
   return j;
 }
 
+namespace {
+
+/// The Jacobian with unit columns (held and invisible parameters zero), its column norms and
+/// SVD: the rank test does not depend on the parameters' units.
+struct ScaledJacobian {
+  Eigen::VectorXd norms;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+};
+
+ScaledJacobian ScaleColumns(const Eigen::MatrixXd& j, const std::vector<double>& scales,
+                            const std::vector<double>& values) {
+  const int n = static_cast<int>(j.cols());
+  Eigen::MatrixXd scaled = j;
+  for (int c = 0; c < n; ++c) {
+    const std::size_t k = static_cast<std::size_t>(c);
+    const bool held = scales[k] == 0.0;
+    if (held || IsInvisible(j.col(c).norm() / scales[k], values[k])) scaled.col(c).setZero();
+  }
+  const Eigen::VectorXd norms = scaled.colwise().norm().transpose();
+  for (int c = 0; c < n; ++c) {
+    if (norms(c) > 0.0) scaled.col(c) /= norms(c);
+  }
+  return {norms, Eigen::JacobiSVD<Eigen::MatrixXd>(scaled, Eigen::ComputeThinV)};
+}
+
+/// The condition number, and the parameters of zero columns and of near-null directions.
+/// True (with the covariance message set) when any is found.
+bool FindUnidentifiable(const ScaledJacobian& sj, FitSummary* summary) {
+  const int n = static_cast<int>(sj.norms.size());
+  const Eigen::VectorXd& s = sj.svd.singularValues();
+  const double s_max = s.size() > 0 ? s(0) : 0.0;
+  const double s_min = s.size() > 0 ? s(s.size() - 1) : 0.0;
+  summary->condition_number = s_min > 0.0 ? s_max / s_min : std::numeric_limits<double>::infinity();
+  std::vector<bool> named(static_cast<std::size_t>(n), false);
+  for (int c = 0; c < n; ++c) {
+    if (!(sj.norms(c) > 0.0)) named[static_cast<std::size_t>(c)] = true;  // the data do not see it at all
+  }
+  for (int i = 0; i < s.size(); ++i) {
+    if (s(i) >= kRankTolerance * s_max) continue;
+    const Eigen::VectorXd v = sj.svd.matrixV().col(i);
+    const double largest = v.cwiseAbs().maxCoeff();
+    for (int c = 0; c < n; ++c) {
+      if (std::abs(v(c)) >= kNullComponent * largest) named[static_cast<std::size_t>(c)] = true;
+    }
+  }
+  for (int c = 0; c < n; ++c) {
+    if (named[static_cast<std::size_t>(c)]) summary->unidentifiable.push_back(summary->parameters[static_cast<std::size_t>(c)].name);
+  }
+  if (summary->unidentifiable.empty()) return false;
+  std::string names;
+  for (const std::string& name : summary->unidentifiable) names += (names.empty() ? "" : ", ") + name;
+  summary->covariance_message =
+      "rank deficient: the measurements do not determine " + names +
+      " (a zero or near-null direction of the Jacobian; condition number " +
+      FormatNumber(summary->condition_number) + "); no covariance. Fix or drop one of them, or "
+      "add measurements that see them";
+  return true;
+}
+
+/// The covariance of the solver's variables: ceres::Covariance where its own test accepts
+/// the Jacobian, else from the column-scaled SVD.
+Eigen::MatrixXd SolverCovariance(ceres::Problem* problem, const std::vector<double*>& blocks,
+                                 const Eigen::MatrixXd& j, const ScaledJacobian& sj, int num_threads,
+                                 FitSummary* summary) {
+  const int n = static_cast<int>(blocks.size());
+  // Ceres' own test (DENSE_SVD) is s_min / s_max >= 1e-7 on the Jacobian of the solver's
+  // variables, which are scaled at the initial values; it is not asked when it would decline
+  // (it would log an error through glog), and the scaled SVD gives the same inverse.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> unscaled_svd(j);
+  const Eigen::VectorXd& su = unscaled_svd.singularValues();
+  const bool ceres_accepts = su(su.size() - 1) >= 1e-6 * su(0);
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::DENSE_SVD;
+  options.num_threads = num_threads;
+  ceres::Covariance covariance(options);
+  std::vector<const double*> const_blocks(blocks.begin(), blocks.end());
+  if (ceres_accepts && covariance.Compute(const_blocks, problem)) {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major(n, n);
+    covariance.GetCovarianceMatrix(const_blocks, row_major.data());
+    summary->covariance_message = "ceres::Covariance (dense SVD) at the estimates";
+    return row_major;
+  }
+  // J = U S V^T D with D the column norms, so (J^T J)^-1 = D^-1 V S^-2 V^T D^-1.
+  const Eigen::VectorXd inv_s2 = sj.svd.singularValues().cwiseInverse().cwiseAbs2();
+  const Eigen::MatrixXd v = sj.svd.matrixV();
+  Eigen::MatrixXd cov = v * inv_s2.asDiagonal() * v.transpose();
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) cov(a, b) /= sj.norms(a) * sj.norms(b);
+  }
+  summary->covariance_message =
+      "from the column-scaled SVD of the Jacobian at the estimates (the solver variables' "
+      "Jacobian is too ill-conditioned for ceres::Covariance's test)";
+  return cov;
+}
+
+}  // namespace
+
 void ComputeUncertainty(ceres::Problem* problem, const std::vector<double*>& blocks,
                         const std::vector<double>& scales, const std::vector<double>& values,
                         int num_threads, FitSummary* summary) {
@@ -62,78 +159,9 @@ void ComputeUncertainty(ceres::Problem* problem, const std::vector<double*>& blo
     summary->covariance_message = "no covariance: the Jacobian could not be evaluated at the estimates";
     return;
   }
-
-  // Rank check on unit columns: the scale of each parameter's unit drops out.
-  Eigen::MatrixXd scaled = j;
-  for (int c = 0; c < n; ++c) {
-    const std::size_t k = static_cast<std::size_t>(c);
-    const bool held = scales[k] == 0.0;
-    if (held || IsInvisible(j.col(c).norm() / scales[k], values[k])) scaled.col(c).setZero();
-  }
-  const Eigen::VectorXd norms = scaled.colwise().norm().transpose();
-  for (int c = 0; c < n; ++c) {
-    if (norms(c) > 0.0) scaled.col(c) /= norms(c);
-  }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinV);
-  const Eigen::VectorXd& s = svd.singularValues();
-  const double s_max = s.size() > 0 ? s(0) : 0.0;
-  const double s_min = s.size() > 0 ? s(s.size() - 1) : 0.0;
-  summary->condition_number = s_min > 0.0 ? s_max / s_min : std::numeric_limits<double>::infinity();
-  std::vector<bool> named(static_cast<std::size_t>(n), false);
-  for (int c = 0; c < n; ++c) {
-    if (!(norms(c) > 0.0)) named[static_cast<std::size_t>(c)] = true;  // the data do not see it at all
-  }
-  for (int i = 0; i < s.size(); ++i) {
-    if (s(i) >= kRankTolerance * s_max) continue;
-    const Eigen::VectorXd v = svd.matrixV().col(i);
-    const double largest = v.cwiseAbs().maxCoeff();
-    for (int c = 0; c < n; ++c) {
-      if (std::abs(v(c)) >= kNullComponent * largest) named[static_cast<std::size_t>(c)] = true;
-    }
-  }
-  for (int c = 0; c < n; ++c) {
-    if (named[static_cast<std::size_t>(c)]) summary->unidentifiable.push_back(summary->parameters[static_cast<std::size_t>(c)].name);
-  }
-  if (!summary->unidentifiable.empty()) {
-    std::string names;
-    for (const std::string& name : summary->unidentifiable) names += (names.empty() ? "" : ", ") + name;
-    summary->covariance_message =
-        "rank deficient: the measurements do not determine " + names +
-        " (a zero or near-null direction of the Jacobian; condition number " +
-        FormatNumber(summary->condition_number) + "); no covariance. Fix or drop one of them, or "
-        "add measurements that see them";
-    return;
-  }
-
-  // Ceres' own test (DENSE_SVD) is s_min / s_max >= 1e-7 on the Jacobian of the solver's
-  // variables, which are scaled at the initial values; it is not asked when it would decline
-  // (it would log an error through glog), and the scaled SVD gives the same inverse.
-  const Eigen::JacobiSVD<Eigen::MatrixXd> unscaled_svd(j);
-  const Eigen::VectorXd& su = unscaled_svd.singularValues();
-  const bool ceres_accepts = su(su.size() - 1) >= 1e-6 * su(0);
-  Eigen::MatrixXd cov(n, n);
-  ceres::Covariance::Options options;
-  options.algorithm_type = ceres::DENSE_SVD;
-  options.num_threads = num_threads;
-  ceres::Covariance covariance(options);
-  std::vector<const double*> const_blocks(blocks.begin(), blocks.end());
-  if (ceres_accepts && covariance.Compute(const_blocks, problem)) {
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> row_major(n, n);
-    covariance.GetCovarianceMatrix(const_blocks, row_major.data());
-    cov = row_major;
-    summary->covariance_message = "ceres::Covariance (dense SVD) at the estimates";
-  } else {
-    // J = U S V^T D with D the column norms, so (J^T J)^-1 = D^-1 V S^-2 V^T D^-1.
-    const Eigen::VectorXd inv_s2 = s.cwiseInverse().cwiseAbs2();
-    const Eigen::MatrixXd v = svd.matrixV();
-    cov = v * inv_s2.asDiagonal() * v.transpose();
-    for (int a = 0; a < n; ++a) {
-      for (int b = 0; b < n; ++b) cov(a, b) /= norms(a) * norms(b);
-    }
-    summary->covariance_message =
-        "from the column-scaled SVD of the Jacobian at the estimates (the solver variables' "
-        "Jacobian is too ill-conditioned for ceres::Covariance's test)";
-  }
+  const ScaledJacobian sj = ScaleColumns(j, scales, values);
+  if (FindUnidentifiable(sj, summary)) return;
+  Eigen::MatrixXd cov = SolverCovariance(problem, blocks, j, sj, num_threads, summary);
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) cov(a, b) *= scales[static_cast<std::size_t>(a)] * scales[static_cast<std::size_t>(b)];
   }

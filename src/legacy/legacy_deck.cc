@@ -155,6 +155,91 @@ std::string ReadFileText(const std::filesystem::path& path, const char* what) {
   return ReadInputFile(path, what);
 }
 
+/// The tables of the TAPER job (deck "b", cards 1-6) or of the tape given separately; false
+/// when there are none.
+bool ReadTape(const Cards& cards, const std::vector<Job>& jobs, std::string_view tape_text,
+              const std::string& tape_name, LegacyDeck* deck) {
+  if (jobs.size() == 2) {
+    if (!tape_name.empty()) {
+      cards.FailCard(jobs[0].first, "no TAPER job in the deck when a tape file is given (" +
+                                        tape_name + ")");
+    }
+    deck->tables = ReadTaperJob(cards, jobs[0]);
+    return true;
+  }
+  if (tape_name.empty()) return false;
+  const Cards tape(tape_text, tape_name);
+  tape.CheckColumns(tape.count());
+  const std::vector<Job> tape_jobs = SplitJobs(tape);
+  if (tape_jobs.size() != 1) {
+    tape.FailCard(tape_jobs[1].first, "one TAPER job (tables, a blank card, the termination "
+                                      "card) in the tape file");
+  }
+  deck->tables = ReadTaperJob(tape, tape_jobs[0]);
+  return true;
+}
+
+/// Card 5 (deck a) / 11 (deck b): ITAB, JO. Returns the next card; *itab_field and its card
+/// are kept for later messages.
+int ReadItabCard(const Cards& cards, const Job& job, LegacyDeck* deck, DeckField* itab_field,
+                 int* itab_card) {
+  int n = FirstDataCard(cards, job);
+  if (n > job.last) cards.FailCard(n, "the ITAB, JO card (10I7) of the trajectory job");
+  *itab_card = n;
+  DeckField jo_field;
+  deck->itab = static_cast<int>(cards.ReadInt(n, 0, "ITAB", itab_field));
+  deck->jo = static_cast<int>(cards.ReadInt(n, 1, "JO", &jo_field));
+  cards.RequireBlankAfter(n, deck::kIntWidth, deck::kIntFields, 2,
+                          "this card holds ITAB and JO only (columns 1-14)");
+  if (deck->jo < 33 || deck->jo > 50) {
+    cards.Fail(n, jo_field.first_column, jo_field.last_column, "JO",
+               "the number of KY inputs, 33 to 50: 33 without winds, 35 with (KY(34), KY(35))");
+  }
+  return n + 1;
+}
+
+/// The runs (cards 9-19 / 12-24, repeated) from card n until a blank INT card (label 1:
+/// IF(INT) 100,100,2); each starts from `header`.
+void ReadRuns(const Cards& cards, const Job& job, int n, const DeckRun& header, LegacyDeck* deck) {
+  for (;;) {
+    if (n > job.last) {
+      cards.FailCard(n, "an INT card (10I7), or the blank INT card that ends the runs; the job "
+                        "ends at card " + std::to_string(job.last));
+    }
+    DeckRun run = header;
+    run.index = static_cast<int>(deck->runs.size()) + 1;
+    run.int_card = n;
+    DeckField int_field;
+    const long int_value = cards.ReadInt(n, 0, "INT", &int_field);
+    cards.RequireBlankAfter(n, deck::kIntWidth, deck::kIntFields, 1,
+                            "this card holds INT only (columns 1-7)");
+    if (int_value <= 0) {  // label 100: STOP
+      if (deck->runs.empty()) {
+        cards.Fail(n, 1, 7, "INT", "INT > 0 for the first run (a blank or zero INT ends the "
+                                   "deck, and this deck has no run)");
+      }
+      for (int rest = n + 1; rest <= job.last; ++rest) {
+        if (!cards.IsBlank(rest)) {
+          cards.FailCard(rest, "the termination card after the blank INT card on card " +
+                                   std::to_string(n));
+        }
+      }
+      return;
+    }
+    if (int_value < kDeckMinInt || int_value > kDeckMaxInt) {
+      cards.Fail(n, 1, 7, "INT",
+                 "INT from 238 to 297: Y(200)-Y(INT) are read, the program uses Y(200)-Y(238) "
+                 "(\"for this program INT = 238\") and Y(239)-Y(297) are available for input");
+    }
+    run.int_value = static_cast<int>(int_value);
+    const std::string context = "of run " + std::to_string(run.index);
+    n = deck->itab == 0 ? ReadKyCards(cards, job, n + 1, 1, 20, context, &run)
+                        : ReadKyCards(cards, job, n + 1, 1, deck->jo, context, &run);
+    n = ReadYCards(cards, job, n, &run);
+    deck->runs.push_back(std::move(run));
+  }
+}
+
 }  // namespace
 
 LegacyDeck ParseLegacyDeck(std::string_view deck_text, const std::string& deck_name,
@@ -164,44 +249,11 @@ LegacyDeck ParseLegacyDeck(std::string_view deck_text, const std::string& deck_n
   const std::vector<Job> jobs = SplitJobs(cards);
   LegacyDeck deck;
   deck.source = deck_name;
-
-  // The TAPER job (deck "b", cards 1-6) or the tape given separately.
-  bool have_tape = false;
-  if (jobs.size() == 2) {
-    if (!tape_name.empty()) {
-      cards.FailCard(jobs[0].first, "no TAPER job in the deck when a tape file is given (" +
-                                        tape_name + ")");
-    }
-    deck.tables = ReadTaperJob(cards, jobs[0]);
-    have_tape = true;
-  } else if (!tape_name.empty()) {
-    const Cards tape(tape_text, tape_name);
-    tape.CheckColumns(tape.count());
-    const std::vector<Job> tape_jobs = SplitJobs(tape);
-    if (tape_jobs.size() != 1) {
-      tape.FailCard(tape_jobs[1].first, "one TAPER job (tables, a blank card, the termination "
-                                        "card) in the tape file");
-    }
-    deck.tables = ReadTaperJob(tape, tape_jobs[0]);
-    have_tape = true;
-  }
-
-  // Card 5 (deck a) / 11 (deck b): ITAB, JO.
+  const bool have_tape = ReadTape(cards, jobs, tape_text, tape_name, &deck);
   const Job& job = jobs.back();
-  int n = FirstDataCard(cards, job);
-  if (n > job.last) cards.FailCard(n, "the ITAB, JO card (10I7) of the trajectory job");
-  const int itab_card = n;
-  DeckField itab_field, jo_field;
-  deck.itab = static_cast<int>(cards.ReadInt(n, 0, "ITAB", &itab_field));
-  deck.jo = static_cast<int>(cards.ReadInt(n, 1, "JO", &jo_field));
-  cards.RequireBlankAfter(n, deck::kIntWidth, deck::kIntFields, 2,
-                          "this card holds ITAB and JO only (columns 1-14)");
-  if (deck.jo < 33 || deck.jo > 50) {
-    cards.Fail(n, jo_field.first_column, jo_field.last_column, "JO",
-               "the number of KY inputs, 33 to 50: 33 without winds, 35 with (KY(34), KY(35))");
-  }
-  ++n;
-
+  DeckField itab_field;
+  int itab_card = 0;
+  int n = ReadItabCard(cards, job, &deck, &itab_field, &itab_card);
   DeckRun header;  // KY(21)-KY(JO) of an ITAB = 0 deck, shared by its runs
   if (deck.itab == 0) {
     if (have_tape) {
@@ -220,45 +272,8 @@ LegacyDeck ParseLegacyDeck(std::string_view deck_text, const std::string& deck_n
                "trajectory job, or give the tape with --tape FILE");
   }
 
-  // Runs (cards 9-19 / 12-24, repeated), until a blank INT card (label 1: IF(INT) 100,100,2).
+  ReadRuns(cards, job, n, header, &deck);
   std::vector<InputIssue> issues;
-  for (;;) {
-    if (n > job.last) {
-      cards.FailCard(n, "an INT card (10I7), or the blank INT card that ends the runs; the job "
-                        "ends at card " + std::to_string(job.last));
-    }
-    DeckRun run = header;
-    run.index = static_cast<int>(deck.runs.size()) + 1;
-    run.int_card = n;
-    DeckField int_field;
-    const long int_value = cards.ReadInt(n, 0, "INT", &int_field);
-    cards.RequireBlankAfter(n, deck::kIntWidth, deck::kIntFields, 1,
-                            "this card holds INT only (columns 1-7)");
-    if (int_value <= 0) {  // label 100: STOP
-      if (deck.runs.empty()) {
-        cards.Fail(n, 1, 7, "INT", "INT > 0 for the first run (a blank or zero INT ends the "
-                                   "deck, and this deck has no run)");
-      }
-      for (int rest = n + 1; rest <= job.last; ++rest) {
-        if (!cards.IsBlank(rest)) {
-          cards.FailCard(rest, "the termination card after the blank INT card on card " +
-                                   std::to_string(n));
-        }
-      }
-      break;
-    }
-    if (int_value < kDeckMinInt || int_value > kDeckMaxInt) {
-      cards.Fail(n, 1, 7, "INT",
-                 "INT from 238 to 297: Y(200)-Y(INT) are read, the program uses Y(200)-Y(238) "
-                 "(\"for this program INT = 238\") and Y(239)-Y(297) are available for input");
-    }
-    run.int_value = static_cast<int>(int_value);
-    const std::string context = "of run " + std::to_string(run.index);
-    n = deck.itab == 0 ? ReadKyCards(cards, job, n + 1, 1, 20, context, &run)
-                       : ReadKyCards(cards, job, n + 1, 1, deck.jo, context, &run);
-    n = ReadYCards(cards, job, n, &run);
-    deck.runs.push_back(std::move(run));
-  }
   for (DeckRun& run : deck.runs) run.spec = deck::DeckRunToSpec(deck, run, &issues);
   if (!issues.empty()) throw InputError(std::move(issues));
   return deck;

@@ -161,6 +161,45 @@ OptimizationStatus MapResult(nlopt::result r, bool global, long budget, std::str
   }
 }
 
+/// The scaled bounds and the tolerances of the file.
+void SetBoundsAndTolerances(const DesignProblem& problem, const std::vector<double>& scale, nlopt::opt* o) {
+  const std::size_t n = scale.size();
+  std::vector<double> lo(n), hi(n);
+  const auto lower = problem.LowerBounds(), upper = problem.UpperBounds();
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = std::isfinite(lower[i]) ? lower[i] / scale[i] : -HUGE_VAL;
+    hi[i] = std::isfinite(upper[i]) ? upper[i] / scale[i] : HUGE_VAL;
+  }
+  o->set_lower_bounds(lo);
+  o->set_upper_bounds(hi);
+  o->set_ftol_rel(problem.spec().solver.tolerance);
+  o->set_xtol_rel(problem.spec().solver.tolerance);
+}
+
+/// One NLopt constraint per side of every constraint (an equality as one).
+std::vector<std::unique_ptr<ConstraintSide>> AddConstraints(const OptimizationSpec& spec, Context* c,
+                                                            nlopt::opt* opt) {
+  std::vector<std::unique_ptr<ConstraintSide>> sides;
+  const double tol = spec.solver.constraint_tolerance;
+  for (std::size_t j = 0; j < spec.constraints.size(); ++j) {
+    const ConstraintSpec& k = spec.constraints[j];
+    if (k.IsEquality()) {
+      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *k.lower, 1.0}));
+      opt->add_equality_constraint(Constraint, sides.back().get(), tol);
+      continue;
+    }
+    if (k.upper) {
+      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *k.upper, 1.0}));
+      opt->add_inequality_constraint(Constraint, sides.back().get(), tol);
+    }
+    if (k.lower) {
+      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *k.lower, -1.0}));
+      opt->add_inequality_constraint(Constraint, sides.back().get(), tol);
+    }
+  }
+  return sides;
+}
+
 }  // namespace
 
 StartResult RunNlopt(DesignProblem& problem, const std::string& algorithm,
@@ -188,42 +227,15 @@ StartResult RunNlopt(DesignProblem& problem, const std::string& algorithm,
                         : inner;
   out.solver = wrap ? "NLopt AUGLAG (augmented Lagrangian) with " + algorithm : "NLopt " + algorithm;
 
-  std::vector<double> lo(n), hi(n), z(n);
-  const auto lower = problem.LowerBounds(), upper = problem.UpperBounds();
-  for (std::size_t i = 0; i < n; ++i) {
-    lo[i] = std::isfinite(lower[i]) ? lower[i] / c.scale[i] : -HUGE_VAL;
-    hi[i] = std::isfinite(upper[i]) ? upper[i] / c.scale[i] : HUGE_VAL;
-    z[i] = x0[i] / c.scale[i];
-  }
+  std::vector<double> z(n);
+  for (std::size_t i = 0; i < n; ++i) z[i] = x0[i] / c.scale[i];
   const long budget = spec.solver.max_evaluations.value_or(
       IsGlobalAlgorithm(algorithm) ? 200L * static_cast<long>(n) : spec.solver.max_iterations);
-  for (nlopt::opt* o : {&opt, &inner}) {
-    o->set_lower_bounds(lo);
-    o->set_upper_bounds(hi);
-    o->set_ftol_rel(spec.solver.tolerance);
-    o->set_xtol_rel(spec.solver.tolerance);
-  }
+  for (nlopt::opt* o : {&opt, &inner}) SetBoundsAndTolerances(problem, c.scale, o);
   opt.set_maxeval(static_cast<int>(budget));
   if (wrap) inner.set_maxeval(static_cast<int>(budget));
   opt.set_min_objective(Objective, &c);
-  std::vector<std::unique_ptr<ConstraintSide>> sides;
-  const double tol = spec.solver.constraint_tolerance;
-  for (std::size_t j = 0; j < spec.constraints.size(); ++j) {
-    const ConstraintSpec& k = spec.constraints[j];
-    if (k.IsEquality()) {
-      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{&c, j, *k.lower, 1.0}));
-      opt.add_equality_constraint(Constraint, sides.back().get(), tol);
-      continue;
-    }
-    if (k.upper) {
-      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{&c, j, *k.upper, 1.0}));
-      opt.add_inequality_constraint(Constraint, sides.back().get(), tol);
-    }
-    if (k.lower) {
-      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{&c, j, *k.lower, -1.0}));
-      opt.add_inequality_constraint(Constraint, sides.back().get(), tol);
-    }
-  }
+  std::vector<std::unique_ptr<ConstraintSide>> sides = AddConstraints(spec, &c, &opt);
   nlopt::srand(spec.solver.seed);  // ISRES and the random parts of DIRECT: deterministic
   for (const SolverOption& o : spec.solver.options) SetOption(wrap ? inner : opt, o, spec.source_file);
   if (wrap) opt.set_local_optimizer(inner);

@@ -108,6 +108,90 @@ std::string FormatOptimizationCsv(const DesignProblem& problem, const Optimizati
   return text;
 }
 
+namespace {
+
+void WriteVariables(const OptimizationSpec& spec, const OptimizationResult& result, JsonWriter& j) {
+  j.BeginArray("variables");
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    const DesignVariableSpec& v = spec.variables[i];
+    j.BeginObject().String("path", v.path).Number("value", result.x[i]).Number("initial", v.initial);
+    NumberOrNull(j, "lower", v.lower);
+    NumberOrNull(j, "upper", v.upper);
+    j.Number("scale", v.scale).EndObject();
+  }
+  j.EndArray();
+}
+
+void WriteObjective(const DesignProblem& problem, const OptimizationResult& result,
+                    const std::vector<double>& exact_initial, const std::vector<double>& exact_optimum,
+                    JsonWriter& j) {
+  const OptimizationSpec& spec = problem.spec();
+  const Evaluation& e = result.optimum;
+  const Evaluation& e0 = result.initial;
+  j.BeginObject("objective");
+  NumberOrNull(j, "value", e.ok ? problem.UserObjective(e) : NAN);
+  NumberOrNull(j, "initial_value", e0.ok ? problem.UserObjective(e0) : NAN);
+  j.BeginArray("terms");
+  for (std::size_t k = 0; k < spec.objective.size(); ++k) {
+    j.BeginObject();
+    WriteMetricWindow(j, spec.objective[k].metric);
+    j.Number("weight", spec.objective[k].weight);
+    NumberOrNull(j, "value", e.ok ? e.metrics[k] : NAN);
+    NumberOrNull(j, "initial_value", e0.ok ? e0.metrics[k] : NAN);
+    NumberOrNull(j, "exact_value", exact_optimum[k]);
+    NumberOrNull(j, "exact_initial_value", exact_initial[k]);
+    j.EndObject();
+  }
+  j.EndArray().EndObject();
+}
+
+void WriteConstraints(const DesignProblem& problem, const OptimizationResult& result,
+                      const std::vector<double>& exact_initial, const std::vector<double>& exact_optimum,
+                      JsonWriter& j) {
+  const OptimizationSpec& spec = problem.spec();
+  const Evaluation& e = result.optimum;
+  const Evaluation& e0 = result.initial;
+  j.BeginArray("constraints");
+  const double tol = 10.0 * spec.solver.constraint_tolerance;
+  for (std::size_t c = 0; c < spec.constraints.size(); ++c) {
+    const ConstraintSpec& k = spec.constraints[c];
+    j.BeginObject();
+    WriteMetricWindow(j, k.metric);
+    j.String("label", k.Label());
+    if (k.lower) j.Number("lower", *k.lower);
+    if (k.upper) j.Number("upper", *k.upper);
+    j.Number("scale", k.scale);
+    const double g = e.ok ? e.constraints[c] : NAN;
+    NumberOrNull(j, "value", g);
+    NumberOrNull(j, "initial_value", e0.ok ? e0.constraints[c] : NAN);
+    NumberOrNull(j, "exact_value", exact_optimum[spec.objective.size() + c]);
+    NumberOrNull(j, "exact_initial_value", exact_initial[spec.objective.size() + c]);
+    const bool satisfied = std::isfinite(g) && (!k.lower || (*k.lower - g) / k.scale <= tol) &&
+                           (!k.upper || (g - *k.upper) / k.scale <= tol);
+    j.Bool("satisfied", satisfied);
+    j.EndObject();
+  }
+  j.EndArray();
+}
+
+void WriteStarts(const DesignProblem& problem, const OptimizationResult& result, JsonWriter& j) {
+  j.BeginArray("starts");
+  for (const StartResult& s : result.starts) {
+    j.BeginObject().Integer("start", s.start).String("status", ToString(s.status)).String("message", s.message);
+    j.BeginArray("x0");
+    for (double x : s.x0) j.Number(x);
+    j.EndArray().BeginArray("x");
+    for (double x : s.x) j.Number(x);
+    j.EndArray();
+    NumberOrNull(j, "objective", s.at_x.ok ? problem.UserObjective(s.at_x) : NAN);
+    NumberOrNull(j, "max_violation", s.at_x.ok ? problem.MaxViolation(s.at_x) : NAN);
+    j.Integer("iterations", s.iterations).EndObject();
+  }
+  j.EndArray();
+}
+
+}  // namespace
+
 std::string FormatOptimizationJson(const DesignProblem& problem, const OptimizationResult& result,
                                    const FlightReport& initial, const FlightReport& optimum,
                                    const std::vector<double>& exact_initial,
@@ -130,70 +214,10 @@ std::string FormatOptimizationJson(const DesignProblem& problem, const Optimizat
   j.Integer("failed_evaluations", problem.failures());
   j.Number("wall_time_s", result.wall_time_s);
   j.String("sense", spec.maximize ? "maximize" : "minimize");
-
-  j.BeginArray("variables");
-  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
-    const DesignVariableSpec& v = spec.variables[i];
-    j.BeginObject().String("path", v.path).Number("value", result.x[i]).Number("initial", v.initial);
-    NumberOrNull(j, "lower", v.lower);
-    NumberOrNull(j, "upper", v.upper);
-    j.Number("scale", v.scale).EndObject();
-  }
-  j.EndArray();
-
-  const Evaluation& e = result.optimum;
-  const Evaluation& e0 = result.initial;
-  j.BeginObject("objective");
-  NumberOrNull(j, "value", e.ok ? problem.UserObjective(e) : NAN);
-  NumberOrNull(j, "initial_value", e0.ok ? problem.UserObjective(e0) : NAN);
-  j.BeginArray("terms");
-  for (std::size_t k = 0; k < spec.objective.size(); ++k) {
-    j.BeginObject();
-    WriteMetricWindow(j, spec.objective[k].metric);
-    j.Number("weight", spec.objective[k].weight);
-    NumberOrNull(j, "value", e.ok ? e.metrics[k] : NAN);
-    NumberOrNull(j, "initial_value", e0.ok ? e0.metrics[k] : NAN);
-    NumberOrNull(j, "exact_value", exact_optimum[k]);
-    NumberOrNull(j, "exact_initial_value", exact_initial[k]);
-    j.EndObject();
-  }
-  j.EndArray().EndObject();
-
-  j.BeginArray("constraints");
-  const double tol = 10.0 * spec.solver.constraint_tolerance;
-  for (std::size_t c = 0; c < spec.constraints.size(); ++c) {
-    const ConstraintSpec& k = spec.constraints[c];
-    j.BeginObject();
-    WriteMetricWindow(j, k.metric);
-    j.String("label", k.Label());
-    if (k.lower) j.Number("lower", *k.lower);
-    if (k.upper) j.Number("upper", *k.upper);
-    j.Number("scale", k.scale);
-    const double g = e.ok ? e.constraints[c] : NAN;
-    NumberOrNull(j, "value", g);
-    NumberOrNull(j, "initial_value", e0.ok ? e0.constraints[c] : NAN);
-    NumberOrNull(j, "exact_value", exact_optimum[spec.objective.size() + c]);
-    NumberOrNull(j, "exact_initial_value", exact_initial[spec.objective.size() + c]);
-    const bool satisfied = std::isfinite(g) && (!k.lower || (*k.lower - g) / k.scale <= tol) &&
-                           (!k.upper || (g - *k.upper) / k.scale <= tol);
-    j.Bool("satisfied", satisfied);
-    j.EndObject();
-  }
-  j.EndArray();
-
-  j.BeginArray("starts");
-  for (const StartResult& s : result.starts) {
-    j.BeginObject().Integer("start", s.start).String("status", ToString(s.status)).String("message", s.message);
-    j.BeginArray("x0");
-    for (double x : s.x0) j.Number(x);
-    j.EndArray().BeginArray("x");
-    for (double x : s.x) j.Number(x);
-    j.EndArray();
-    NumberOrNull(j, "objective", s.at_x.ok ? problem.UserObjective(s.at_x) : NAN);
-    NumberOrNull(j, "max_violation", s.at_x.ok ? problem.MaxViolation(s.at_x) : NAN);
-    j.Integer("iterations", s.iterations).EndObject();
-  }
-  j.EndArray();
+  WriteVariables(spec, result, j);
+  WriteObjective(problem, result, exact_initial, exact_optimum, j);
+  WriteConstraints(problem, result, exact_initial, exact_optimum, j);
+  WriteStarts(problem, result, j);
   j.Integer("best_start", result.best_start);
   j.BeginArray("failure_log");
   for (const std::string& m : problem.failure_messages()) j.String({}, m);

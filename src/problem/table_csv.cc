@@ -92,100 +92,104 @@ constexpr std::size_t kMaxIssues = 20;
 
 }  // namespace
 
-Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_name,
-                   const std::vector<std::string>& axis_columns, const std::string& value_column,
-                   Interpolation mode) {
-  const std::string path = file.string();
-  const int n_axes = static_cast<int>(axis_columns.size());
-  if (n_axes < 1 || n_axes > kMaxTableDimension) {
-    throw InputError(InputIssue{path, table_name, 0, std::to_string(n_axes) + " axis columns",
-                                "1 to " + std::to_string(kMaxTableDimension) + " axis columns"});
-  }
-  const std::string text = ReadInputFile(file, "CSV table file");
-  const std::vector<std::string_view> lines = SplitLines(text);
+namespace {
 
-  // Header.
-  std::size_t header_index = 0;
-  while (header_index < lines.size()) {
-    const std::string t = Trim(lines[header_index]);
+/// One data row: the axis values and the value, with its line.
+struct CsvRow {
+  std::array<double, kMaxTableDimension> x{};
+  double value = 0.0;
+  int line = 0;
+};
+
+/// The header of a table file: its line, its cells, and the columns of the wanted names.
+struct CsvHeader {
+  std::size_t index = 0;  ///< into the lines
+  int line = 0;
+  std::vector<std::string> cells;
+  std::vector<std::size_t> column;  ///< per wanted name (axes, then the value)
+};
+
+CsvHeader ReadHeader(const std::vector<std::string_view>& lines, const std::string& path,
+                     const std::string& table_name, const std::vector<std::string>& wanted) {
+  CsvHeader h;
+  while (h.index < lines.size()) {
+    const std::string t = Trim(lines[h.index]);
     if (!t.empty() && t[0] != '#') break;
-    ++header_index;
+    ++h.index;
   }
-  if (header_index == lines.size()) {
+  if (h.index == lines.size()) {
     throw InputError(InputIssue{path, table_name, 0, "",
                                 "a header line naming the columns (the file has none)"});
   }
-  const int header_line = static_cast<int>(header_index) + 1;
-  const std::vector<std::string> header = SplitCsv(lines[header_index]);
-  std::vector<std::string> wanted = axis_columns;
-  wanted.push_back(value_column);
-  std::vector<std::size_t> column(wanted.size());
+  h.line = static_cast<int>(h.index) + 1;
+  h.cells = SplitCsv(lines[h.index]);
+  h.column.resize(wanted.size());
   std::vector<InputIssue> issues;
   for (std::size_t w = 0; w < wanted.size(); ++w) {
     const std::string key = table_name + " column " + wanted[w];
     if (std::find(wanted.begin(), wanted.begin() + static_cast<long>(w), wanted[w]) !=
         wanted.begin() + static_cast<long>(w)) {
-      issues.push_back({path, key, header_line, wanted[w],
+      issues.push_back({path, key, h.line, wanted[w],
                         "distinct axis and value columns (" + wanted[w] + " is named twice)"});
       continue;
     }
-    const auto first = std::find(header.begin(), header.end(), wanted[w]);
-    if (first == header.end()) {
-      issues.push_back({path, key, header_line, "",
-                        "a column named '" + wanted[w] + "' in the header (" +
-                            ListColumns(header) + ")"});
-    } else if (std::find(first + 1, header.end(), wanted[w]) != header.end()) {
-      issues.push_back({path, key, header_line, wanted[w],
-                        "a column name given once in the header (" +
-                            ListColumns(header) + ")"});
+    const auto first = std::find(h.cells.begin(), h.cells.end(), wanted[w]);
+    if (first == h.cells.end()) {
+      issues.push_back({path, key, h.line, "",
+                        "a column named '" + wanted[w] + "' in the header (" + ListColumns(h.cells) + ")"});
+    } else if (std::find(first + 1, h.cells.end(), wanted[w]) != h.cells.end()) {
+      issues.push_back({path, key, h.line, wanted[w],
+                        "a column name given once in the header (" + ListColumns(h.cells) + ")"});
     } else {
-      column[w] = static_cast<std::size_t>(first - header.begin());
+      h.column[w] = static_cast<std::size_t>(first - h.cells.begin());
     }
   }
   if (!issues.empty()) throw InputError(std::move(issues));
+  return h;
+}
 
-  // Rows.
-  struct Row {
-    std::array<double, kMaxTableDimension> x{};
-    double value = 0.0;
-    int line = 0;
-  };
-  std::vector<Row> rows;
-  for (std::size_t li = header_index + 1; li < lines.size() && issues.size() < kMaxIssues; ++li) {
+std::vector<CsvRow> ReadRows(const std::vector<std::string_view>& lines, const CsvHeader& h,
+                             const std::string& path, const std::string& table_name,
+                             const std::vector<std::string>& wanted, int n_axes) {
+  std::vector<CsvRow> rows;
+  std::vector<InputIssue> issues;
+  for (std::size_t li = h.index + 1; li < lines.size() && issues.size() < kMaxIssues; ++li) {
     const std::string t = Trim(lines[li]);
     if (t.empty() || t[0] == '#') continue;
     const int line = static_cast<int>(li) + 1;
     const std::vector<std::string> cells = SplitCsv(lines[li]);
-    if (cells.size() != header.size()) {
+    if (cells.size() != h.cells.size()) {
       issues.push_back({path, table_name + " row", line, std::to_string(cells.size()) + " cells",
-                        std::to_string(header.size()) + " cells, as in the header on line " +
-                            std::to_string(header_line)});
+                        std::to_string(h.cells.size()) + " cells, as in the header on line " +
+                            std::to_string(h.line)});
       continue;
     }
-    Row row;
+    CsvRow row;
     row.line = line;
     for (std::size_t w = 0; w < wanted.size(); ++w) {
-      const std::string& cell = cells[column[w]];
+      const std::string& cell = cells[h.column[w]];
       double v = 0.0;
       if (!ParsePlainNumber(cell, &v)) {
-        issues.push_back({path, table_name + " column " + wanted[w], line, cell,
-                          "a finite number"});
+        issues.push_back({path, table_name + " column " + wanted[w], line, cell, "a finite number"});
         continue;
       }
-      if (w < static_cast<std::size_t>(n_axes)) {
-        row.x[w] = v;
-      } else {
-        row.value = v;
-      }
+      (w < static_cast<std::size_t>(n_axes) ? row.x[w] : row.value) = v;
     }
     rows.push_back(row);
   }
   if (!issues.empty()) throw InputError(std::move(issues));
+  return rows;
+}
 
-  // Axes: sorted distinct values.
+/// The sorted distinct values of each axis column; each needs at least two.
+std::vector<std::vector<double>> ReadAxes(const std::vector<CsvRow>& rows, const std::string& path,
+                                          const std::string& table_name,
+                                          const std::vector<std::string>& axis_columns) {
+  const int n_axes = static_cast<int>(axis_columns.size());
   std::vector<std::vector<double>> axes(static_cast<std::size_t>(n_axes));
+  std::vector<InputIssue> issues;
   for (int i = 0; i < n_axes; ++i) {
-    for (const Row& row : rows) axes[i].push_back(row.x[i]);
+    for (const CsvRow& row : rows) axes[i].push_back(row.x[i]);
     std::sort(axes[i].begin(), axes[i].end());
     axes[i].erase(std::unique(axes[i].begin(), axes[i].end()), axes[i].end());
     if (axes[i].size() < 2) {
@@ -197,7 +201,13 @@ Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_n
     }
   }
   if (!issues.empty()) throw InputError(std::move(issues));
+  return axes;
+}
 
+/// The values on the grid of the axes: every grid point exactly once.
+std::vector<double> GridValues(const std::vector<CsvRow>& rows, const std::vector<std::vector<double>>& axes,
+                               const std::string& path, const std::string& table_name,
+                               const std::vector<std::string>& axis_columns) {
   std::size_t total = 1;
   for (const auto& a : axes) total *= a.size();
   auto describe = [&](std::size_t index) {
@@ -214,9 +224,10 @@ Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_n
   };
   std::vector<double> values(total, 0.0);
   std::vector<int> given_on(total, 0);
-  for (const Row& row : rows) {
+  std::vector<InputIssue> issues;
+  for (const CsvRow& row : rows) {
     std::size_t index = 0;
-    for (int i = 0; i < n_axes; ++i) {
+    for (std::size_t i = 0; i < axes.size(); ++i) {
       const auto at = std::lower_bound(axes[i].begin(), axes[i].end(), row.x[i]);
       index = index * axes[i].size() + static_cast<std::size_t>(at - axes[i].begin());
     }
@@ -236,20 +247,38 @@ Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_n
   if (missing != given_on.end()) {
     const auto n_missing = std::count(given_on.begin(), given_on.end(), 0);
     std::string shape;
-    for (std::size_t i = 0; i < axes.size(); ++i) {
-      shape += (i > 0 ? " x " : "") + std::to_string(axes[i].size());
-    }
+    for (std::size_t i = 0; i < axes.size(); ++i) shape += (i > 0 ? " x " : "") + std::to_string(axes[i].size());
     throw InputError(InputIssue{
         path, table_name + " row", 0, "",
-        "a row for every combination of the axis values (" + shape + " = " +
-            std::to_string(total) + " grid points; " + std::to_string(n_missing) +
-            " missing, e.g. " + describe(static_cast<std::size_t>(missing - given_on.begin())) +
-            ")"});
+        "a row for every combination of the axis values (" + shape + " = " + std::to_string(total) +
+            " grid points; " + std::to_string(n_missing) + " missing, e.g. " +
+            describe(static_cast<std::size_t>(missing - given_on.begin())) + ")"});
   }
+  return values;
+}
+
+}  // namespace
+
+Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_name,
+                   const std::vector<std::string>& axis_columns, const std::string& value_column,
+                   Interpolation mode) {
+  const std::string path = file.string();
+  const int n_axes = static_cast<int>(axis_columns.size());
+  if (n_axes < 1 || n_axes > kMaxTableDimension) {
+    throw InputError(InputIssue{path, table_name, 0, std::to_string(n_axes) + " axis columns",
+                                "1 to " + std::to_string(kMaxTableDimension) + " axis columns"});
+  }
+  const std::string text = ReadInputFile(file, "CSV table file");
+  const std::vector<std::string_view> lines = SplitLines(text);
+  std::vector<std::string> wanted = axis_columns;
+  wanted.push_back(value_column);
+  const CsvHeader header = ReadHeader(lines, path, table_name, wanted);
+  const std::vector<CsvRow> rows = ReadRows(lines, header, path, table_name, wanted, n_axes);
+  std::vector<std::vector<double>> axes = ReadAxes(rows, path, table_name, axis_columns);
+  std::vector<double> values = GridValues(rows, axes, path, table_name, axis_columns);
   return BuildTable(path, [&] {
     return Table(table_name, std::move(axes), std::move(values), mode);
   });
 }
-
 
 }  // namespace sixdof

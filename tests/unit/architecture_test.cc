@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -112,34 +113,50 @@ TEST(Architecture, NoFileOver400Lines) {
   }
 }
 
+/// Whether line i of a .cc file opens a function definition in column 0: a declaration that
+/// starts there and whose first '{' (within the next 8 lines, before any ';') ends a line.
+bool OpensFunction(const std::vector<std::string>& lines, std::size_t i) {
+  const std::string& l = lines[i];
+  if (l.empty() || !(std::isalpha(static_cast<unsigned char>(l[0])) || l[0] == '_')) return false;
+  for (const char* word : {"namespace", "struct", "class", "enum", "extern", "using", "template <",
+                           "static_assert", "typedef", "union"}) {
+    if (l.rfind(word, 0) == 0 && l.find('(') == std::string::npos) return false;
+  }
+  if (l.rfind("namespace", 0) == 0 || l.rfind("struct", 0) == 0 || l.rfind("class", 0) == 0 ||
+      l.rfind("enum", 0) == 0 || l.find('(') == std::string::npos) {
+    return false;
+  }
+  for (std::size_t k = i; k < lines.size() && k < i + 8; ++k) {
+    const std::string& t = lines[k];
+    if (t.find(';') != std::string::npos && t.find('{') == std::string::npos) return false;
+    const std::size_t last = t.find_last_not_of(" \t");
+    if (last != std::string::npos && t[last] == '{') return true;
+    if (k > i && (t.empty() || t[0] == '}')) return false;
+  }
+  return false;
+}
+
 TEST(Architecture, NoFunctionOver80Lines) {
-  const std::regex opening(R"(^[A-Za-z].*\)\s*(const)?\s*(noexcept)?\s*(override)?\s*\{\s*$|^[A-Za-z].*\)\s*:\s.*$)");
   int functions = 0;
   std::string longest;
   int longest_lines = 0;
   for (const fs::path& file : SourceFiles()) {
     if (file.extension() != ".cc") continue;
+    const std::string name = fs::relative(file, testing::SourceDir()).generic_string();
     const std::vector<std::string> lines = Lines(file);
     for (std::size_t i = 0; i < lines.size(); ++i) {
-      const std::string& l = lines[i];
-      if (l.rfind("namespace", 0) == 0 || l.rfind("struct", 0) == 0 || l.rfind("class", 0) == 0 ||
-          l.rfind("enum", 0) == 0 || l.rfind("extern", 0) == 0 || !std::regex_match(l, opening)) {
-        continue;
-      }
+      if (!OpensFunction(lines, i)) continue;
       std::size_t end = i + 1;
       while (end < lines.size() && lines[end].rfind("}", 0) != 0) ++end;
       const int length = static_cast<int>(end - i + 1);
       ++functions;
-      const std::string where = fs::relative(file, testing::SourceDir()).generic_string() + ":" +
-                                std::to_string(i + 1);
-      if (length > longest_lines && !kLongDataFunctions.contains(
-                                        fs::relative(file, testing::SourceDir()).generic_string())) {
-        longest_lines = length;
-        longest = where;
-      }
-      const std::string file_name = fs::relative(file, testing::SourceDir()).generic_string();
-      if (!kLongDataFunctions.contains(file_name)) {
+      const std::string where = name + ":" + std::to_string(i + 1);
+      if (!kLongDataFunctions.contains(name)) {
         EXPECT_LE(length, kMaxFunctionLines) << where << ": a function of " << length << " lines";
+        if (length > longest_lines) {
+          longest_lines = length;
+          longest = where;
+        }
       }
       i = end;
     }
