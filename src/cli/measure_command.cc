@@ -32,10 +32,6 @@ void SetUpMeasureCommand(CLI::App& app, MeasureOptions& options) {
   cmd->add_option("--out", options.out_file, "Measurement file to write (CSV)")->required()->check(NonEmpty());
   cmd->add_option("--start", options.start_s, "First sample time (s; default: the initial time)");
   cmd->add_option("--end", options.end_s, "Last sample time (s; default: the final time)");
-  cmd->add_option("--max-samples", options.max_samples,
-                  "Most samples per column (default 10000000): a guard against a spacing that "
-                  "would exhaust memory")
-      ->check(CLI::Range(1L, 1'000'000'000L));
   cmd->add_flag("--sigma-columns", options.sigma_columns, "Also write <column>_sigma columns");
   cmd->add_option("--set", options.set_overrides,
                   "Override a problem scalar by its dotted TOML path (repeatable)")
@@ -56,7 +52,7 @@ int RunMeasureCommand(const MeasureOptions& options) {
   if (!std::isnan(options.end_s)) o.end_s = options.end_s;
   o.seed = options.seed;
   o.sigma_columns = options.sigma_columns;
-  o.max_samples = options.max_samples;
+  o.max_samples = static_cast<long>(options.input.max_samples);
   MeasurementSet m;
   try {
     m = SampleMeasurements(spec, o);

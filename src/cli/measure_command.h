@@ -26,7 +26,6 @@ struct MeasureOptions {
   double start_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the initial time
   double end_s = std::numeric_limits<double>::quiet_NaN();    ///< NaN: the final time
   std::uint64_t seed = 1;
-  long max_samples = 10'000'000;
   bool sigma_columns = false;
   std::vector<std::string> set_overrides;
   bool quiet = false;

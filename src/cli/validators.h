@@ -24,6 +24,9 @@ inline CLI::Validator NonEmpty() {
 struct InputPolicyFlags {
   bool allow_outside_paths = false;
   std::uintmax_t max_input_bytes = InputPolicy{}.max_file_bytes;
+  std::uintmax_t max_table_points = InputPolicy{}.max_table_points;
+  std::uintmax_t max_samples = InputPolicy{}.max_samples;
+  double max_run_time_s = InputPolicy{}.max_run_time_s;
 };
 
 inline void AddInputPolicyFlags(CLI::App* command, InputPolicyFlags& flags) {
@@ -33,10 +36,21 @@ inline void AddInputPolicyFlags(CLI::App* command, InputPolicyFlags& flags) {
   command->add_option("--max-input-bytes", flags.max_input_bytes,
                       "Largest input file read (default 67108864: 64 MiB)")
       ->check(CLI::PositiveNumber);
+  command->add_option("--max-table-points", flags.max_table_points,
+                      "Most grid points of one coefficient table (default 10000000)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--max-samples", flags.max_samples,
+                      "Most output samples a problem may ask for (default 2000000)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--max-run-time", flags.max_run_time_s,
+                      "Wall time of one simulation in seconds before it stops with status "
+                      "time_limit (default 3600)")
+      ->check(CLI::PositiveNumber);
 }
 
 inline void ApplyInputPolicy(const InputPolicyFlags& flags) {
-  SetInputPolicy({flags.allow_outside_paths, flags.max_input_bytes});
+  SetInputPolicy({flags.allow_outside_paths, flags.max_input_bytes, flags.max_table_points,
+                  flags.max_samples, flags.max_run_time_s});
 }
 
 }  // namespace sixdof::cli

@@ -1,5 +1,7 @@
 #include "sixdof/problem/build_scenario.h"
 
+#include "sixdof/input/input_file.h"
+
 #include <cmath>
 #include <set>
 #include <string_view>
@@ -279,6 +281,7 @@ Scenario<T> BuildScenario(const ProblemSpec& spec, const ParameterSeeds<T>& seed
   }
 
   s.integrator = BuildIntegrator(spec.integrator, spec.dynamics);
+  s.integrator.max_wall_time_s = CurrentInputPolicy().max_run_time_s;  // a guard, README "Limits"
   s.output.every_s = spec.output.every_s;
   s.output.every_steps = spec.output.every_steps;
   s.termination.time_s = spec.termination.time_s;

@@ -14,6 +14,7 @@
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/input/fortran_fields.h"
+#include "sixdof/input/input_file.h"
 #include "problem/table_build.h"
 
 namespace sixdof {
@@ -115,11 +116,13 @@ class MemtabReader {
       }
     }
     std::size_t total = 1;
+    const std::uintmax_t limit = CurrentInputPolicy().max_table_points;
     for (long ni : n) {
       total *= static_cast<std::size_t>(ni);
-      if (total > 100'000'000) {
+      if (total > limit) {
         FieldError(line_, 3, kIntWidth, field(3), "n_1..n_N",
-                   "a table of at most 100000000 values");
+                   "a table of at most " + std::to_string(limit) +
+                       " values (--max-table-points raises the limit)");
       }
     }
     ++line_;

@@ -209,7 +209,16 @@ std::vector<double> GridValues(const std::vector<CsvRow>& rows, const std::vecto
                                const std::string& path, const std::string& table_name,
                                const std::vector<std::string>& axis_columns) {
   std::size_t total = 1;
-  for (const auto& a : axes) total *= a.size();
+  const std::uintmax_t limit = CurrentInputPolicy().max_table_points;
+  for (const auto& a : axes) {
+    total *= a.size();
+    if (total > limit) {  // before the grid is allocated
+      throw InputError(InputIssue{path, table_name, 0, "", "a table of at most " + std::to_string(limit) +
+                                                               " grid points (the axes' distinct values "
+                                                               "span more; --max-table-points raises "
+                                                               "the limit)"});
+    }
+  }
   auto describe = [&](std::size_t index) {
     std::vector<std::size_t> idx(axes.size());
     for (std::size_t i = axes.size(); i-- > 0;) {

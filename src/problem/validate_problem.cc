@@ -12,6 +12,7 @@
 #include "sixdof/input/stored_values.h"
 #include "sixdof/math/table.h"
 #include "sixdof/problem/problem_schema.h"
+#include "problem/validate_limits.h"
 
 namespace sixdof {
 namespace {
@@ -46,6 +47,9 @@ class Validator {
     CheckIntegrator();
     CheckOutput();
     CheckTermination();
+    internal::CheckLimits(spec_, [this](std::string_view path, std::string value, std::string expected) {
+      Fail(path, std::move(value), std::move(expected));
+    });
     return std::move(issues_);
   }
 
@@ -286,7 +290,7 @@ class Validator {
   /// A table built in code (not read from a file) gets the loader's checks here.
   void CheckTable(const std::string& path, const TableSpec& table) {
     if (table.constant) {
-      Require(path + ".constant", *table.constant, std::isfinite(*table.constant), "a finite number");
+      if (!std::isfinite(*table.constant)) Fail(path + ".constant", FormatDouble(*table.constant), "a finite number");
     } else {
       try {
         Table(path, table.axes, table.values, Interpolation::kLinear);
@@ -294,7 +298,7 @@ class Validator {
         for (const InputIssue& issue : error.issues()) Fail(issue.key_path, issue.value, issue.expected);
       }
     }
-    Require(path + ".scale", table.scale, std::isfinite(table.scale), "a finite number");
+    if (!std::isfinite(table.scale)) Fail(path + ".scale", FormatDouble(table.scale), "a finite number");
   }
 
   void CheckInitial() {

@@ -1,5 +1,6 @@
 #include "simulation/driver.h"
 
+#include <chrono>
 #include <string>
 #include <utility>
 
@@ -14,6 +15,7 @@
 #include "simulation/run_context.h"
 #include "simulation/secant_termination.h"
 #include "simulation/stepper.h"
+#include "sixdof/input/value_text.h"
 
 namespace sixdof {
 namespace {
@@ -38,6 +40,13 @@ class Driver {
 
   /// The initial point: false when it is not finite (the run has ended).
   bool Start();
+  /// Whether the wall-time guard is exceeded (the clock is read every 256 passes).
+  bool OverTime() {
+    if (s_.integrator.max_wall_time_s <= 0.0 || (++passes_ & 255u) != 0) return false;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    return elapsed > s_.integrator.max_wall_time_s;
+  }
   /// One committed step (see driver.h).
   Next Process(const StepView<T>& step);
   void Fail(SimulationStatus status, const std::string& message, double t,
@@ -55,6 +64,8 @@ class Driver {
   Termination termination_;
   RunContext<T> run_;
   StateVector<T> y_cut_;  ///< the state where a switching event cut the step
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  unsigned passes_ = 0;
 };
 
 template <typename T, typename StepperT, typename Termination>
@@ -83,14 +94,22 @@ SimulationResult<T> Driver<T, StepperT, Termination>::Run() {
     if (result_.stats.steps >= max_steps) {
       Fail(SimulationStatus::kMaxSteps,
            "step guard of " + std::to_string(max_steps) + " steps reached at t = " +
-               std::to_string(stepper_.t()) + " s",
+               FormatDouble(stepper_.t()) + " s",
+           stepper_.t(), stepper_.y(), stepper_.h());
+      return std::move(result_);
+    }
+    if (OverTime()) {
+      Fail(SimulationStatus::kTimeLimit,
+           "the run took more than integrator wall-time limit " +
+               FormatDouble(s_.integrator.max_wall_time_s) + " s (--max-run-time) at t = " +
+               FormatDouble(stepper_.t()) + " s",
            stepper_.t(), stepper_.y(), stepper_.h());
       return std::move(result_);
     }
     if (s_.integrator.stop_on_interrupt && InterruptRequested()) {
       Fail(SimulationStatus::kInterrupted,
            "interrupted (signal " + std::to_string(InterruptSignal()) + ") at t = " +
-               std::to_string(stepper_.t()) + " s",
+               FormatDouble(stepper_.t()) + " s",
            stepper_.t(), stepper_.y(), stepper_.h());
       return std::move(result_);
     }
@@ -120,7 +139,7 @@ typename Driver<T, StepperT, Termination>::Next Driver<T, StepperT, Termination>
   CountStep(step.h, &result_.stats);
   if (!AllFinite(*step.y1) || !AllFinite(*step.f1)) {
     Fail(SimulationStatus::kNonFiniteState,
-         "state became non-finite at t = " + std::to_string(step.t1) + " s", step.t0, *step.y0,
+         "state became non-finite at t = " + FormatDouble(step.t1) + " s", step.t0, *step.y0,
          step.h);
     return Next::kEnded;
   }

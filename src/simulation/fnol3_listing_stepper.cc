@@ -6,6 +6,7 @@
 #include "sixdof/core/scalar.h"
 #include "simulation/attitude_correction.h"
 #include "simulation/step_controller.h"
+#include "sixdof/input/value_text.h"
 
 namespace sixdof {
 namespace {
@@ -56,8 +57,8 @@ template <typename T>
 StepKind Fnol3ListingStepper<T>::Advance(double t_end) {
   if (std::abs(core_.h()) < min_step_s_) {
     failure_ = {SimulationStatus::kStepUnderflow,
-                "FNOL-3 step " + std::to_string(core_.h()) + " s below min_step_s at t = " +
-                    std::to_string(core_.t()) + " s"};
+                "FNOL-3 step " + FormatDouble(core_.h()) + " s below min_step_s at t = " +
+                    FormatDouble(core_.t()) + " s"};
     return StepKind::kFailed;
   }
   // FNOL-3 shortens a step that reaches t_t itself; any other step must advance t.
@@ -69,7 +70,7 @@ StepKind Fnol3ListingStepper<T>::Advance(double t_end) {
     case Core::Outcome::kStepFloor:
       failure_ = {SimulationStatus::kStepUnderflow,
                   "FNOL-3 restarted 10 times at its step floor 1e-6 |t| (NG = 10) at t = " +
-                      std::to_string(core_.t()) + " s"};
+                      FormatDouble(core_.t()) + " s"};
       return StepKind::kFailed;
     case Core::Outcome::kRestarted:
       return StepKind::kRejected;

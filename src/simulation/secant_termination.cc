@@ -6,6 +6,7 @@
 
 #include "sixdof/core/scalar.h"
 #include "sixdof/core/units.h"
+#include "sixdof/input/value_text.h"
 
 namespace sixdof {
 
@@ -45,7 +46,7 @@ bool SecantTermination<T>::Iterate(const TerminalHit& hit, const TerminalEvent& 
     if (!AllFinite(q.y1) || !AllFinite(q.f1)) {
       EndWithFailure(SimulationStatus::kNonFiniteState,
                      "state became non-finite in a termination iteration at t = " +
-                         std::to_string(q.t1) + " s", &run.result);
+                         FormatDouble(q.t1) + " s", &run.result);
       run.observer.Add(end->t, end->y, end->h);
       return false;
     }

@@ -10,6 +10,7 @@ const char* ToString(SimulationStatus status) {
     case SimulationStatus::kNonFiniteState: return "non_finite_state";
     case SimulationStatus::kOutsideAtmosphereModel: return "outside_atmosphere_model";
     case SimulationStatus::kInterrupted: return "interrupted";
+    case SimulationStatus::kTimeLimit: return "time_limit";
   }
   return "unknown";
 }

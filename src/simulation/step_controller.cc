@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include "sixdof/input/value_text.h"
+
 namespace sixdof {
 
 bool ReachesFinalTime(double t_new, double t_end, bool exact) {
@@ -24,17 +26,17 @@ bool Dopri5Controller::Propose(double t, double t_end, StepProposal* proposal,
                                StepFailure* failure) {
   if (rejected_ && h_ < min_step_s_) {  // the error control's step after a rejection
     *failure = {SimulationStatus::kStepUnderflow,
-                "error control needs a step below min_step_s = " + std::to_string(min_step_s_) +
-                    " s at t = " + std::to_string(t) + " s"};
+                "error control needs a step below min_step_s = " + FormatDouble(min_step_s_) +
+                    " s at t = " + FormatDouble(t) + " s"};
     return false;
   }
   if (max_step_s_ > 0.0) h_ = std::min(h_, max_step_s_);
   proposal->last = ReachesFinalTime(t + h_, t_end, rejected_);
   if (proposal->last) h_ = t_end - t;
   if (!proposal->last && h_ < min_step_s_) {
-    *failure = {SimulationStatus::kStepUnderflow, "step " + std::to_string(h_) +
+    *failure = {SimulationStatus::kStepUnderflow, "step " + FormatDouble(h_) +
                                                       " s below min_step_s at t = " +
-                                                      std::to_string(t) + " s"};
+                                                      FormatDouble(t) + " s"};
     return false;
   }
   proposal->h = h_;

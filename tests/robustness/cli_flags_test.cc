@@ -52,7 +52,7 @@ TEST(CliFlags, ASampleSpacingBelowTheTimeResolutionIsRefused) {
   const fs::path out = FreshTempDir("cli_flags_measure") / "m.csv";
   ExpectRefused("measure problems/demo/finner_coast.toml --columns altitude_m --sigma 1 --every 1e-300 "
                 "--seed 1 --out " + out.string(),
-                "--every = 1e-300: expected a sample spacing giving at most 10000000 samples");
+                "--every = 1e-300: expected a sample spacing giving at most 2000000 samples");
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -38,7 +38,7 @@ struct SyntheticOptions {
   std::optional<double> end_s;       ///< last; default the final time of the problem
   std::uint64_t seed = 1;
   bool sigma_columns = false;        ///< also write <column>_sigma columns
-  long max_samples = 10'000'000;     ///< per column: more is an InputError, not an allocation
+  long max_samples = 2'000'000;      ///< per column: more is an InputError, not an allocation
 };
 
 /// Samples column c at start + k every_s[c] (k = 0, 1, ... up to end; times of different columns

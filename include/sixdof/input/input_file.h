@@ -19,9 +19,13 @@
 
 namespace sixdof {
 
+/// What input may ask for (README "Reliability", "Limits"); the CLI's flags override each.
 struct InputPolicy {
   bool allow_outside_paths = false;          ///< references may leave the referring folder
   std::uintmax_t max_file_bytes = 64u << 20; ///< larger input files are refused (64 MiB)
+  std::uintmax_t max_table_points = 10'000'000;  ///< grid points of one table (80 MB of values)
+  std::uintmax_t max_samples = 2'000'000;    ///< output samples a problem may ask for
+  double max_run_time_s = 3600.0;            ///< wall time of one simulation (status time_limit)
 };
 
 /// The policy in force (process-wide; the CLI sets it from its flags before reading).

@@ -29,6 +29,9 @@ struct IntegratorOptions {
   /// SIGINT/SIGTERM (core/interrupt.h) end the run at the next step with status kInterrupted
   /// (the CLI's run and deck); off inside studies, which stop between evaluations instead.
   bool stop_on_interrupt = false;
+  /// > 0: a run whose wall time exceeds this stops with status kTimeLimit (a guard against a
+  /// problem that would run for hours; problem files get the input policy's max_run_time_s).
+  double max_wall_time_s = 0.0;
   int orthogonality_iterations = 3;
   // kFnol3 (simulation/fnol3.h); its initial step G (ENE = 0: every step) is fixed_step_s.
   int fnol3_mode = 2;                ///< J = KY(3): 1 Runge-Kutta, 2 then Adams-Moulton, 3 no adjustment

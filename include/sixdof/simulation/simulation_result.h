@@ -16,6 +16,7 @@ enum class SimulationStatus {
   kNonFiniteState,         ///< NaN or infinity in the state or its derivative
   kOutsideAtmosphereModel, ///< the vehicle left the altitude range of the atmosphere model
   kInterrupted,            ///< SIGINT/SIGTERM with IntegratorOptions::stop_on_interrupt
+  kTimeLimit,              ///< IntegratorOptions::max_wall_time_s exceeded
 };
 
 enum class TerminationReason {

@@ -1,0 +1,25 @@
+#pragma once
+// Private to validate_problem.cc: the checks of what a problem may ask for (README
+// "Reliability", "Limits") and of physical ranges that the per-key checks cannot see.
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "sixdof/problem/problem_spec.h"
+
+namespace sixdof::internal {
+
+using FailFunction = std::function<void(std::string_view path, std::string value, std::string expected)>;
+
+/// - integrator.relative_tolerance >= 1e-14: below it DOPRI5's error estimate is the
+///   round-off of double and the steps fall to the step guard (a run of hours);
+/// - the number of output samples (t_t - t_0) / output.every_s within the input policy's
+///   max_samples, before anything is allocated;
+/// - the density deviation D of eq 21 above -1 at every breakpoint (rho = rho_A (1 + D) > 0);
+/// - the initial altitude within the atmosphere model's range (the model never extrapolates,
+///   and its range event only fires on a crossing);
+/// - every table within the policy's max_table_points.
+void CheckLimits(const ProblemSpec& spec, const FailFunction& fail);
+
+}  // namespace sixdof::internal
