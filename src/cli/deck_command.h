@@ -1,15 +1,18 @@
 #pragma once
 // `sixdof deck DECK.dat [--out DIR] [--tape FILE] [--to-toml]`: runs a card deck of the 1964
-// program (problem/legacy_deck.h) unchanged, one output folder per run, or writes the
+// program (legacy/legacy_deck.h) unchanged, one output folder per run, or writes the
 // equivalent problem files.
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "cli/validators.h"
+
 namespace sixdof::cli {
 
 struct DeckOptions {
+  InputPolicyFlags input;  ///< --allow-outside-paths, --max-input-bytes
   std::string deck_file;
   std::string out_dir;    ///< default results/<deck file stem>/
   std::string tape_file;  ///< TAPER job for an ITAB != 0 deck without its own

@@ -1,4 +1,4 @@
-// The legacy card deck (problem/legacy_deck.h): the hand-written decks of problems/legacy/,
+// The legacy card deck (legacy/legacy_deck.h): the hand-written decks of problems/legacy/,
 // the KY/Y meanings and units, table selection by number, deck vs TOML equivalence, and bad
 // cards reported with card number, columns and expectation.
 

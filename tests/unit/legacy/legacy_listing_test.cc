@@ -1,4 +1,4 @@
-// listing.txt (problem/legacy_listing.h): Fortran field editing, the input echo, pages of 45
+// listing.txt (legacy/legacy_listing.h): Fortran field editing, the input echo, pages of 45
 // lines in the five formats of Table 12, and TERM's [l_B][l_B]^T print every KY(10) steps.
 
 #include "sixdof/legacy/legacy_listing.h"
