@@ -3,8 +3,9 @@
 // with libsundials-dev) CVODE Adams and BDF, on NESC cases 2 and 9, the Basic Finner
 // resonance problem and the .308 spinner, each flown to its final time without events or
 // output samples (the methods' own work only), against a tight DOP853 reference.
-//   build/tests/sixdof_work_precision > tests/bench/work_precision.csv
-//   gnuplot -c tests/bench/work_precision.gp tests/bench/work_precision.csv tests/bench/work_precision
+//   build/tests/sixdof_work_precision > results/work_precision/work_precision.csv
+//   gnuplot -c tests/bench/work_precision.gp results/work_precision/work_precision.csv \
+//       results/work_precision/work_precision
 // Error: the largest of |dp| / |p_ref - p_0|, |dv| / |v_ref|, max |d l_B|, |dw| / max(|w_ref|,
 // 1 rad/s) at the final time. Wall time: the minimum of three runs (a shared machine).
 

@@ -1,6 +1,6 @@
 # Work-precision diagram (README "Performance"): final-state error against right-hand-side
 # evaluations (top row) and wall time (bottom row), one column per problem.
-#   gnuplot -c tests/bench/work_precision.gp tests/bench/work_precision.csv tests/bench/work_precision
+#   gnuplot -c tests/bench/work_precision.gp results/work_precision/work_precision.csv results/work_precision/work_precision
 # ARG1: the CSV of build/tests/sixdof_work_precision; ARG2: output stem (.svg is added).
 data = ARG1
 set terminal svg size 1600,800 dynamic font "sans,11"
