@@ -45,6 +45,9 @@ void PrintSummary(const FitSpec& spec, const FitSummary& s, const fs::path& out)
     std::cout << (p.at_bound ? "  (at a bound)" : "") << "\n";
   }
   std::cout << "  " << s.sigma_note << "\n  covariance: " << s.covariance_message << "\n";
+  std::cout << "  identifiability: " << s.identifiability;
+  if (!s.identifiability_warnings.empty()) std::cout << " (" << s.identifiability_warnings.size() << " findings, below)";
+  std::cout << "\n";
   std::cout << "sixdof fit: wrote " << out.string()
             << "/{fit.json,residuals.csv,flights/<name>/{trajectory.csv,fitted.toml}}\n";
 }
@@ -92,7 +95,14 @@ int RunFitCommand(const FitCommandOptions& options) {
     }
   }
   if (!summary.covariance_available) std::cerr << "sixdof fit: " << summary.covariance_message << "\n";
+  const bool strict = spec.options.strict_identifiability;
+  if (!options.quiet || strict) {
+    for (const std::string& w : summary.identifiability_warnings) {
+      std::cerr << "sixdof fit: " << (strict ? "poorly identified: " : "warning: poorly identified: ") << w << "\n";
+    }
+  }
   if (summary.termination == "INTERRUPTED") return ExitInterrupted();
+  if (strict && summary.identifiability != "identified") return kExitNumericalFailure;
   return summary.converged && summary.covariance_available ? kExitOk : kExitNumericalFailure;
 }
 

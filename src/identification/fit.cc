@@ -15,6 +15,7 @@
 #include "sixdof/core/scalar.h"
 #include "sixdof/identification/observation_model.h"
 #include "sixdof/problem/problem_schema.h"
+#include "identification/fit_identifiability.h"
 #include "identification/fit_residuals.h"
 #include "identification/fit_uncertainty.h"
 
@@ -151,6 +152,7 @@ class FitRun {
         e.initial = initial;
         e.lower = param.lower;
         e.upper = param.upper;
+        e.max_std_error = param.max_std_error;
         summary_.parameters.push_back(e);
       }
     }
@@ -268,6 +270,7 @@ class FitRun {
     for (const ParameterEstimate& e : summary_.parameters) {
       if (e.at_bound) summary_.sigma_note += "; " + e.name + " is at a bound, its standard error is not meaningful";
     }
+    internal::AssessIdentifiability(spec_.options, &summary_);
     for (int f = 0; f < flights(); ++f) {
       summary_.fitted_problems.push_back(
           evaluators_[static_cast<std::size_t>(f)].SpecAt(internal::FlightValues(blocks_, f)));

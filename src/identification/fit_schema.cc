@@ -131,7 +131,11 @@ const Schema& ParameterSchema() {
              .Kind(ValueKind::kNumberOrList)
              .DefaultDoc("the problems' value"),
          Key<&P::lower>("lower", "", "lower bound").Check({Finite()}),
-         Key<&P::upper>("upper", "", "upper bound").Check({Finite()})},
+         Key<&P::upper>("upper", "", "upper bound").Check({Finite()}),
+         Key<&P::max_std_error>("max_std_error", "",
+                                "identifiability: largest standard error, parameter units")
+             .Check({Finite(), Greater(0.0)})
+             .DefaultDoc("fit.max_relative_std_error of the estimate")},
         {}, &FinishParameter);
   }();
   return schema;
@@ -171,6 +175,15 @@ std::vector<SchemaKey> FitKeys() {
       Key<&I::spec, &FitSpec::options, &O::num_threads>(
           "fit.threads", "", "Ceres threads (1: bit-for-bit reproducible)")
           .Check({AtLeast(1), AtMost(1000000)}),
+      Key<&I::spec, &FitSpec::options, &O::max_relative_std_error>(
+          "fit.max_relative_std_error", "",
+          "identifiability: largest standard error / |estimate| (0: not checked)")
+          .Check({Finite(), AtLeast(0.0)}),
+      Key<&I::spec, &FitSpec::options, &O::max_correlation>(
+          "fit.max_correlation", "", "identifiability: largest |correlation| of two estimates (1: not checked)")
+          .Check({Finite(), Greater(0.0), AtMost(1.0)}),
+      Key<&I::spec, &FitSpec::options, &O::strict_identifiability>(
+          "fit.strict_identifiability", "", "a poorly identified estimate is a failure (exit 3)"),
   };
 }
 

@@ -40,6 +40,12 @@ void WriteCovariance(const FitSummary& s, JsonWriter& j) {
   j.EndArray();
   j.EndObject();
 
+  j.BeginObject("identifiability").String("status", s.identifiability);
+  j.BeginArray("warnings");
+  for (const std::string& w : s.identifiability_warnings) j.String({}, w);
+  j.EndArray();
+  j.EndObject();
+
   j.BeginArray("correlation");
   if (s.covariance_available) {
     for (Eigen::Index r = 0; r < s.correlation.rows(); ++r) {

@@ -35,6 +35,7 @@ struct ParameterEstimate {
   double std_error = 0.0;  ///< NaN when the covariance is not available
   std::optional<double> lower, upper;
   bool at_bound = false;   ///< within 1e-9 (relative) of a bound: the std error is not meaningful
+  std::optional<double> max_std_error;  ///< FitParameter::max_std_error
 };
 
 /// Residual statistics of one column of one flight.
@@ -84,6 +85,9 @@ struct FitSummary {
   Eigen::MatrixXd covariance;                ///< in ParameterEstimate order
   Eigen::MatrixXd correlation;
   double condition_number = 0.0;             ///< of the column-scaled Jacobian
+  /// "identified", or "poorly_identified" with one warning per finding (FitOptions' rule).
+  std::string identifiability = "identified";
+  std::vector<std::string> identifiability_warnings;
 
   std::vector<ObservableStatistics> statistics;
   std::vector<ObservationResidual> residuals;

@@ -39,6 +39,10 @@ struct FitParameter {
   std::vector<double> initial;  ///< initial value: one (shared), or one per flight
   std::optional<double> lower;  ///< bounds (Ceres box constraints)
   std::optional<double> upper;
+  /// Identifiability: the largest standard error (parameter units) of an identified estimate,
+  /// instead of FitOptions::max_relative_std_error |estimate| — for quantities whose value may
+  /// be near zero (offsets, initial angles and rates), where a relative rule means nothing.
+  std::optional<double> max_std_error;
   int line = 0;                 ///< of the [[parameter]] entry in the fit file
 };
 
@@ -69,6 +73,17 @@ struct FitOptions {
   /// from the residuals after each, until they change by less than 0.1 %.
   int sigma_iterations = 6;
   int num_threads = 1;                 ///< Ceres threads (1: bit-for-bit reproducible)
+  /// The identifiability rule (identification/fit_identifiability.h): an estimate whose
+  /// standard error exceeds this fraction of |estimate| is poorly identified (0: not checked).
+  /// 0.5: the 2-sigma interval then contains zero, the sign itself is not established.
+  double max_relative_std_error = 0.5;
+  /// Two estimates correlated above this (magnitude) are poorly identified (1: not checked).
+  /// 0.999: the variance inflation 1 / (1 - rho^2) is 500, each standard error over 22 times
+  /// what it would be alone. Roll damping and fin-cant drive of a spinning body are correlated
+  /// ~0.99 by the physics (the steady spin fixes their ratio) and still well determined.
+  double max_correlation = 0.999;
+  /// A poorly identified estimate makes the fit a numerical failure (exit 3), not a warning.
+  bool strict_identifiability = false;
   /// Progress (one line per iteration) and warnings (failed simulations); null: silent.
   std::function<void(const std::string&)> log;
 };

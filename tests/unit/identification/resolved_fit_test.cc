@@ -151,7 +151,7 @@ TEST(FitFileSchema, UnknownKeysInEveryTableAndMissingTables) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("fit.toml:18: parameter[1].lowr = 0: expected one of: path, per_flight, "
-                   "initial, lower, upper; did you mean parameter[1].lower?"),
+                   "initial, lower, upper, max_std_error; did you mean parameter[1].lower?"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find("fit.toml:20: sigma.aoa_dg = 0.1: expected an observable"), std::string::npos)
