@@ -1,6 +1,7 @@
 #include "sixdof/simulation/output_row.h"
 
 #include <cmath>
+#include <limits>
 
 #include "sixdof/core/scalar.h"
 #include "sixdof/core/units.h"
@@ -87,13 +88,18 @@ OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sam
   T roll_nr_deg = roll_nr * deg;  // eq 11: 0 <= phi' < 360
   roll_nr_deg -= T(360.0 * std::floor(Value(roll_nr_deg) / 360.0));
   row[kColRollNonrolling] = roll_nr_deg;
-  // Eq 34 with (u, v, w) = V_A in the integration frame and F the aerodynamic force.
+  // Eq 34 with (u, v, w) = V_A in the integration frame and F the aerodynamic force. The
+  // rate of the plane of the angle of attack grows as 1 / alpha_bar near alpha_bar = 0 (the
+  // cross flow v, w passes the axis); below kMinAeroRollAngle the plane is set by round-off
+  // and the rate is undefined: NaN, not a number of 1e15.
   const Vec3<T>& va = fc.aero.v_air_B;
   const T cross2 = va.y() * va.y() + va.z() * va.z();
   const Vec3<T> f_m = loads.force_B / model.mass.mass_kg;
+  constexpr double kMinAeroRollAngle = 1e-8;  // rad: 1e8 times the round-off of v / V
+  const double sin2_min = kMinAeroRollAngle * kMinAeroRollAngle * Value(va.squaredNorm());
   row[kColAeroRollRate] =
-      Value(cross2) == 0.0
-          ? y(state_index::kRates)
+      !(Value(cross2) > sin2_min)
+          ? T(std::numeric_limits<double>::quiet_NaN())
           : (va.z() * (f_m.y() - y(state_index::kRates + 2) * va.x()) -
              va.y() * (f_m.z() + y(state_index::kRates + 1) * va.x())) / cross2 +
                 y(state_index::kRates);

@@ -6,7 +6,8 @@
 // Euler angles refer to local NED at that latitude. p, q, r and the aerodynamic angles are
 // in the integration frame (rolling or non-rolling, as the report prints them); the Euler
 // angles are those of the rolling (physical) body. roll_nonrolling_deg is phi' in [0, 360);
-// aero_roll_rate_radps is the report's eq 34 (aerodynamic forces only, as printed there);
+// aero_roll_rate_radps is the report's eq 34 (aerodynamic forces only, as printed there), NaN
+// where the total angle of attack is below 1e-8 rad (the rate of an undefined plane);
 // range_longitudinal_m and range_latitudinal_m are eqs 29-30, R_E tau_E (tau_E in [0, 360))
 // and R_E psi_E, with R_E the sphere's radius or the ellipsoid's semi-major axis.
 
