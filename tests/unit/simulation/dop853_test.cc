@@ -1,5 +1,6 @@
 // DOP853 (simulation/dop853_step.h): observed order 8 on y'' = -y, 7th-order dense output,
-// its end conditions, the error estimate's order, and a whole simulation in double and Jet.
+// its end conditions, the error estimate's order, a whole simulation in double and Jet, and its
+// Jet derivatives against central differences.
 
 #include <gtest/gtest.h>
 
@@ -131,6 +132,39 @@ TEST(Dop853Test, DoubleAndJetSimulationsAgree) {
     // Jet arithmetic rounds differently (division through a reciprocal): round-off, carried
     // through 1 s of flight.
     EXPECT_NEAR(Value(yj(i)), yd(i), 1e-10 * std::max(1.0, std::fabs(yd(i)))) << "state " << i;
+  }
+}
+
+// AD against central differences: the derivative of the final state with respect to the
+// initial velocity (three seeds) from one Jet run equals the central difference of double runs.
+// Step sizes follow the value parts only, so the Jet differentiates the discrete map with its
+// step sequence frozen, while the double runs' steps move with the perturbation. Measured
+// largest |AD - FD| (scaled by max(1, |FD|)): 4.3e-7 at d = 0.01 m/s (the moving steps, ~1/d),
+// 1.1e-7 at d = 0.05, 1.7e-6 at d = 0.2 (truncation, ~d^2); tolerance 1e-6 at d = 0.05.
+TEST(Dop853Test, JetDerivativesMatchCentralDifferences) {
+  const auto with_dop853 = [](auto s) {
+    s.integrator.method = IntegratorMethod::kDop853;
+    s.integrator.relative_tolerance = s.integrator.absolute_tolerance = 1e-12;
+    s.termination.time_s = 1.0;
+    return s;
+  };
+  Scenario<Jet> sj = with_dop853(SmoothVehicle<Jet>());
+  for (int k = 0; k < 3; ++k) sj.initial_state(3 + k).v[k] = 1.0;
+  const SimulationResult<Jet> rj = Simulate(sj);
+  ASSERT_TRUE(rj.ok()) << rj.message;
+  const Scenario<double> base = with_dop853(SmoothVehicle<double>());
+  const double d = 0.05;
+  for (int k = 0; k < 3; ++k) {
+    Scenario<double> plus = base, minus = base;
+    plus.initial_state(3 + k) += d;
+    minus.initial_state(3 + k) -= d;
+    const SimulationResult<double> rp = Simulate(plus), rm = Simulate(minus);
+    ASSERT_TRUE(rp.ok() && rm.ok());
+    for (int i = 0; i < kStateSize; ++i) {
+      const double fd = (rp.final_sample().state(i) - rm.final_sample().state(i)) / (2.0 * d);
+      const double ad = rj.final_sample().state(i).v[k];
+      EXPECT_NEAR(ad, fd, 1e-6 * std::max(1.0, std::fabs(fd))) << "state " << i << ", seed " << k;
+    }
   }
 }
 
