@@ -23,8 +23,9 @@ foreach(label unit validation cli robustness)
     target_link_libraries(sixdof_${label}_tests PRIVATE sixdof_test_support)
     target_include_directories(sixdof_${label}_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
     add_dependencies(sixdof_${label}_tests sixdof_cli)
+    # A GTEST_SKIP (reference data or gnuplot missing) shows as "Skipped" in ctest, not "Passed".
     gtest_discover_tests(sixdof_${label}_tests
-      PROPERTIES LABELS ${label}
+      PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
       DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()

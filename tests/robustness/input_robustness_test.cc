@@ -141,5 +141,24 @@ TEST(InputRobustness, ASetValueSpanningLinesIsAnError) {
       << run.output;
 }
 
+TEST(InputRobustness, AFlightSetEntryOfAFitFileIsNamedWhereItIsWritten) {
+  // It was reported as the command line's "--set vehicle.mass_kg".
+  const fs::path dir = FreshTempDir("fit_flight_set");
+  for (const char* name : {"coast.toml", "coast.csv", "fit.toml"}) {
+    fs::copy_file(SourceDir() / "problems/fit/gps_coast" / name, dir / name);
+  }
+  std::string fit = ReadFile(dir / "fit.toml");
+  const std::string anchor = "measurements = \"coast.csv\"\n";
+  fit.insert(fit.find(anchor) + anchor.size(), "set = [\"vehicle.mass_kg=-1\"]\n");
+  std::ofstream(dir / "fit.toml") << fit;
+  const CommandResult run = RunSixdof("fit " + (dir / "fit.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("fit.toml:24: flight[1].set: vehicle.mass_kg = -1.0: expected > 0 (kg)"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("--set"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 }  // namespace
 }  // namespace sixdof::testing

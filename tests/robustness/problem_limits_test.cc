@@ -105,3 +105,25 @@ TEST(ProblemLimits, ARunOverTheWallTimeLimitEndsWithTimeLimit) {
 
 }  // namespace
 }  // namespace sixdof::testing
+
+namespace sixdof::testing {
+namespace {
+
+TEST(ProblemLimits, ATableOverTheTablePointLimitIsRefused) {
+  // basic_finner's roll-dependent C_l table has 160 grid points.
+  const fs::path out = FreshTempDir("limits_table_points");
+  fs::remove_all(out);
+  const CommandResult run = RunSixdof("run problems/basic_finner/problem.toml --quiet --max-table-points 100 --out " +
+                                      out.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("problem.toml:52: aero.cl = 160 points: expected a table of at most 100 grid "
+                            "points (--max-table-points raises the limit)"),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(RunSixdof("run problems/basic_finner/problem.toml --quiet --max-table-points 160 --set "
+                      "termination.time_s=0.1 --out " + out.string()).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace sixdof::testing
