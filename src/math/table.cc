@@ -95,8 +95,11 @@ void Table::Validate() const {
     shape += (i > 0 ? " x " : "") + std::to_string(a.size());
   }
   if (values_.size() != count) {
+    // "3 x 4 = 12 values" for a grid; one axis: "3 values, one per breakpoint" (not "3 = 3").
     Fail(name_, std::to_string(values_.size()) + " values",
-         "one value per grid point: " + shape + " = " + std::to_string(count) + " values");
+         axes_.size() == 1 ? std::to_string(count) + " values, one per breakpoint"
+                           : "one value per grid point: " + shape + " = " + std::to_string(count) +
+                                 " values");
   }
   for (std::size_t k = 0; k < values_.size(); ++k) {
     if (!std::isfinite(values_[k])) {

@@ -172,15 +172,16 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
       SIXDOF_KEY(dynamics, orthogonality_iterations, "", "iterations of that correction"),
       // [integrator]
       SIXDOF_KEY(integrator, method, "",
-                 "dopri5 (adaptive, dense output), rk4 (fixed step) or fnol3 (the report's "
-                 "Runge-Kutta / Adams-Moulton, Table 7)",
-                 {"dopri5", "rk4", "fnol3"}),
-      SIXDOF_KEY(integrator, relative_tolerance, "", "dopri5: relative error tolerance"),
-      SIXDOF_KEY(integrator, absolute_tolerance, "", "dopri5: absolute error tolerance"),
-      SIXDOF_KEY(integrator, initial_step_s, "s", "dopri5: first step; 0 = automatic"),
-      SIXDOF_KEY(integrator, max_step_s, "s", "dopri5: largest step; 0 = no limit"),
+                 "dopri5 (adaptive 5(4), dense output), dop853 (adaptive 8(5,3), dense output "
+                 "of order 7), rk4 (fixed step) or fnol3 (the report's Runge-Kutta / "
+                 "Adams-Moulton, Table 7)",
+                 {"dopri5", "dop853", "rk4", "fnol3"}),
+      SIXDOF_KEY(integrator, relative_tolerance, "", "dopri5, dop853: relative error tolerance"),
+      SIXDOF_KEY(integrator, absolute_tolerance, "", "dopri5, dop853: absolute error tolerance"),
+      SIXDOF_KEY(integrator, initial_step_s, "s", "dopri5, dop853: first step; 0 = automatic"),
+      SIXDOF_KEY(integrator, max_step_s, "s", "dopri5, dop853: largest step; 0 = no limit"),
       SIXDOF_KEY(integrator, min_step_s, "s",
-                 "dopri5: smaller steps stop the run (step_underflow)"),
+                 "dopri5, dop853: smaller steps stop the run (step_underflow)"),
       SIXDOF_KEY(integrator, step_s, "s",
                  "rk4: fixed step; fnol3: initial step G, Y(207) (every step when fnol3_ene = 0)"),
       SIXDOF_KEY(integrator, max_steps, "",

@@ -15,7 +15,7 @@ constexpr double kMinRelativeTolerance = 1e-14;
 
 void CheckTolerances(const ProblemSpec& spec, const FailFunction& fail) {
   const IntegratorSpec& g = spec.integrator;
-  if (g.method == "dopri5" && std::isfinite(g.relative_tolerance) && g.relative_tolerance > 0.0 &&
+  if ((g.method == "dopri5" || g.method == "dop853") && std::isfinite(g.relative_tolerance) && g.relative_tolerance > 0.0 &&
       g.relative_tolerance < kMinRelativeTolerance) {
     fail("integrator.relative_tolerance", FormatDouble(g.relative_tolerance),
          ">= 1e-14: below it the error estimate of DOPRI5 is the round-off of double and the "

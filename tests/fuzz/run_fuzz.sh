@@ -9,10 +9,17 @@ shift 3
 corpus=$(mktemp -d)
 artifacts=$(mktemp -d)
 trap 'rm -rf "$corpus"' EXIT
-for seed in "$@"; do cp "$seed" "$corpus/" 2>/dev/null || true; done
+i=0
+for seed in "$@"; do  # numbered: seeds of one name in several folders (problem.toml) all stay
+  i=$((i + 1))
+  cp "$seed" "$corpus/$i-$(basename "$seed")"
+done
 cd "$workdir"
+log=$(mktemp)
+status=0
 "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-  -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" 2>&1 | tail -25
-status=${PIPESTATUS[0]}
+  -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1 || status=$?
+tail -25 "$log"
+rm -f "$log"
 if [ "$status" -ne 0 ]; then echo "fuzz: $fuzzer failed ($status); artifacts in $artifacts"; exit 1; fi
 rm -rf "$artifacts"

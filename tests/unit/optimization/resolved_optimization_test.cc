@@ -110,8 +110,7 @@ TEST(InlineBase, IssuesKeepTheLinesOfTheFileAndNameTheKeysAsWritten) {
             "required\n");
   // A table section of the base problem, with its own keys.
   EXPECT_EQ(Messages(std::string(kInline) + "[base.aero.cx]\nvalues = [1, 2]\nmach = [0, 1, 2]\n"),
-            "dir/opt.toml:25: base.aero.cx = 2 values: expected one value per grid point: 3 = "
-            "3 values\n");
+            "dir/opt.toml:25: base.aero.cx = 2 values: expected 3 values, one per breakpoint\n");
 }
 
 TEST(InlineBase, SetEntriesApplyToTheBaseAndAreNamedAsSet) {

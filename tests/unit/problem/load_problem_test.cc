@@ -217,7 +217,7 @@ TEST(LoadProblem, StringOutsideItsAllowedSet) {
 TEST(LoadProblem, NumberWhereAStringIsExpected) {
   const InputIssue issue = OnlyIssue(std::string(kMinimal) + "[integrator]\nmethod = 4\n");
   EXPECT_EQ(issue.Format(),
-            "case.toml:11: integrator.method = 4: expected one of \"dopri5\", \"rk4\", "
+            "case.toml:11: integrator.method = 4: expected one of \"dopri5\", \"dop853\", \"rk4\", "
             "\"fnol3\"");
 }
 
