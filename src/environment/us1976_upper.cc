@@ -339,8 +339,10 @@ AirProperties<T> CalcUpper(const T& z) {
   const SegmentSpec& seg = kSegments[s];
   const std::size_t count = NodeCount(seg);
   const double cell = (zv - seg.z0) / seg.dz;
-  std::size_t k = cell <= 0.0 ? 0 : static_cast<std::size_t>(cell);
-  if (k > count - 2) k = count - 2;
+  // Clamped before the conversion: a trial stage far outside the model (or NaN) must not make
+  // it undefined (UBSan); the range event of the driver ends such a run.
+  const double last = static_cast<double>(count - 2);
+  const std::size_t k = !(cell > 0.0) ? 0 : cell >= last ? count - 2 : static_cast<std::size_t>(cell);
   const Node& a = table.nodes[table.first[s] + k];
   const Node& b = table.nodes[table.first[s] + k + 1];
 
