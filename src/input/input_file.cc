@@ -20,9 +20,10 @@ InputPolicy g_policy;
 /// Whether `path` lies in the folder tree of `folder` (both made absolute, `..` and symbolic
 /// links resolved as far as they exist).
 bool Inside(const fs::path& path, const fs::path& folder) {
+  // The error_code forms: fs::absolute("") throws (found by optimization_fuzz).
   std::error_code error;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path), error);
-  const fs::path f = fs::weakly_canonical(fs::absolute(folder), error);
+  const fs::path p = fs::weakly_canonical(fs::absolute(path.empty() ? "." : path, error), error);
+  const fs::path f = fs::weakly_canonical(fs::absolute(folder.empty() ? "." : folder, error), error);
   auto pi = p.begin();
   for (auto fi = f.begin(); fi != f.end(); ++fi, ++pi) {
     if (fi->empty()) continue;  // a trailing separator
@@ -82,6 +83,10 @@ std::string ReadInputFile(const fs::path& file, std::string_view what) {
 ResolvedReference ResolveInputReference(const fs::path& referring_file, const std::string& reference) {
   const fs::path folder = referring_file.parent_path();
   ResolvedReference r;
+  if (reference.empty()) {  // also what a key of the wrong type leaves (its issue is recorded)
+    r.refused = "a file name (not empty)";
+    return r;
+  }
   fs::path path(reference);
   r.path = (path.is_relative() ? folder / path : path).lexically_normal();
   if (!CurrentInputPolicy().allow_outside_paths && !Inside(r.path, folder.empty() ? "." : folder)) {
