@@ -3,12 +3,19 @@
 # tests/fuzz/seeds/). Fails on any crash, leak, sanitizer report or input slower than the
 # per-input timeout; the crashing input is kept in the artifact folder printed.
 # Usage: run_fuzz.sh FUZZER SECONDS WORKDIR SEED...   (WORKDIR: where relative files resolve)
+# With SIXDOF_FUZZ_CORPUS=DIR the corpus is kept in DIR/<fuzzer name> and grows from run to run
+# (a campaign: README "Fuzzing and sanitizers"); without it, a temporary corpus of the seeds.
 set -euo pipefail
-fuzzer=$1 seconds=$2 workdir=$3
+fuzzer=$(realpath "$1") seconds=$2 workdir=$3
 shift 3
-corpus=$(mktemp -d)
 artifacts=$(mktemp -d)
-trap 'rm -rf "$corpus"' EXIT
+if [ -n "${SIXDOF_FUZZ_CORPUS:-}" ]; then
+  corpus=$SIXDOF_FUZZ_CORPUS/$(basename "$fuzzer")
+  mkdir -p "$corpus"
+else
+  corpus=$(mktemp -d)
+  trap 'rm -rf "$corpus"' EXIT
+fi
 i=0
 for seed in "$@"; do  # numbered: seeds of one name in several folders (problem.toml) all stay
   i=$((i + 1))
