@@ -51,32 +51,8 @@ void CheckTimes(const FitFlight& f) {
   }
 }
 
-void LoadFlightProblem(FlightInput& in, const std::filesystem::path& base_dir, ReadScope& item);
-
-/// Issues of a flight's `set` entries name the fit file, the line of `set` and the entry
-/// (`flight[1].set: vehicle.mass_kg = -1.0`), not the command line's --set.
-InputError LocateSetIssues(const InputError& e, const ReadScope& item) {
-  std::vector<InputIssue> issues = e.issues();
-  for (InputIssue& issue : issues) {
-    if (!issue.file.empty() || issue.key_path.rfind("--set ", 0) != 0) continue;
-    issue.file = item.context().file();
-    issue.line = item.LineOf("set");
-    issue.key_path = item.Path("set") + ": " + issue.key_path.substr(6);
-  }
-  return InputError(std::move(issues));
-}
-
-/// A flight's problem (its file or inline [flight.base]), validated, and its measurements.
-void LoadFlight(FlightInput& in, const std::filesystem::path& base_dir, ReadScope& item) {
-  try {
-    LoadFlightProblem(in, base_dir, item);
-  } catch (const InputError& e) {
-    if (in.set.empty()) throw;
-    throw LocateSetIssues(e, item);
-  }
-}
-
-/// LoadFlight's work.
+/// A flight's problem (its file or inline [flight.base]), validated, and its measurements
+/// (LoadFlight's work).
 void LoadFlightProblem(FlightInput& in, const std::filesystem::path& base_dir, ReadScope& item) {
   FitFlight& f = in.flight;
   const std::string& file = item.context().file();
@@ -102,6 +78,29 @@ void LoadFlightProblem(FlightInput& in, const std::filesystem::path& base_dir, R
   }
   f.measurements = ReadMeasurements(measurements.path);
   CheckTimes(f);
+}
+
+/// Issues of a flight's `set` entries name the fit file, the line of `set` and the entry
+/// (`flight[1].set: vehicle.mass_kg = -1.0`), not the command line's --set.
+InputError LocateSetIssues(const InputError& e, const ReadScope& item) {
+  std::vector<InputIssue> issues = e.issues();
+  for (InputIssue& issue : issues) {
+    if (!issue.file.empty() || !issue.key_path.starts_with(kSetIssuePrefix)) continue;
+    issue.file = item.context().file();
+    issue.line = item.LineOf("set");
+    issue.key_path = item.Path("set") + ": " + issue.key_path.substr(kSetIssuePrefix.size());
+  }
+  return InputError(std::move(issues));
+}
+
+/// LoadFlightProblem, with the issues of the flight's `set` entries located in the fit file.
+void LoadFlight(FlightInput& in, const std::filesystem::path& base_dir, ReadScope& item) {
+  try {
+    LoadFlightProblem(in, base_dir, item);
+  } catch (const InputError& e) {
+    if (in.set.empty()) throw;
+    throw LocateSetIssues(e, item);
+  }
 }
 
 /// Names, sigma tables ([sigma] under each flight's own), problems and measurements.

@@ -20,10 +20,10 @@ InputPolicy g_policy;
 /// Whether `path` lies in the folder tree of `folder` (both made absolute, `..` and symbolic
 /// links resolved as far as they exist).
 bool Inside(const fs::path& path, const fs::path& folder) {
-  // The error_code forms: fs::absolute("") throws (found by optimization_fuzz).
+  // The error_code forms: the throwing fs::absolute escaped the loaders (optimization_fuzz).
   std::error_code error;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path.empty() ? "." : path, error), error);
-  const fs::path f = fs::weakly_canonical(fs::absolute(folder.empty() ? "." : folder, error), error);
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, error), error);
+  const fs::path f = fs::weakly_canonical(fs::absolute(folder, error), error);
   auto pi = p.begin();
   for (auto fi = f.begin(); fi != f.end(); ++fi, ++pi) {
     if (fi->empty()) continue;  // a trailing separator

@@ -41,7 +41,7 @@ void ReadScope::Issue(std::string_view relative, std::string expected,
   std::string text = value ? std::move(*value) : (origin ? origin->text : std::string());
   if (origin != nullptr && origin->line == 0) {
     context_.AddIssue(
-        InputIssue{"", "--set " + std::string(relative), 0, std::move(text), std::move(expected)});
+        InputIssue{"", std::string(kSetIssuePrefix) + std::string(relative), 0, std::move(text), std::move(expected)});
     return;
   }
   IssueAt(LineOf(relative), relative, std::move(text), std::move(expected));

@@ -8,11 +8,9 @@
 namespace sixdof {
 namespace {
 
-constexpr std::string_view kSetPrefix = "--set ";
-
 void AddSetIssue(ReadContext& context, std::string_view path, std::string value,
                  std::string expected) {
-  context.AddIssue(InputIssue{"", std::string(kSetPrefix) + std::string(path), 0, std::move(value),
+  context.AddIssue(InputIssue{"", std::string(kSetIssuePrefix) + std::string(path), 0, std::move(value),
                               std::move(expected)});
 }
 

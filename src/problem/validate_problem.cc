@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/read_context.h"
 #include "sixdof/input/stored_values.h"
 #include "sixdof/math/table.h"
 #include "sixdof/problem/problem_schema.h"
@@ -63,7 +64,7 @@ class Validator {
     const auto key_line = lines.find(std::string(path));
     if (key_line != lines.end() && key_line->second == 0) {
       issues_.push_back(
-          InputIssue{"", "--set " + std::string(path), 0, std::move(value), std::move(expected)});
+          InputIssue{"", std::string(kSetIssuePrefix) + std::string(path), 0, std::move(value), std::move(expected)});
       return;
     }
     int line = 0;

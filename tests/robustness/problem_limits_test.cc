@@ -103,12 +103,6 @@ TEST(ProblemLimits, ARunOverTheWallTimeLimitEndsWithTimeLimit) {
   EXPECT_NE(summary.find("--max-run-time"), std::string::npos) << summary;
 }
 
-}  // namespace
-}  // namespace sixdof::testing
-
-namespace sixdof::testing {
-namespace {
-
 TEST(ProblemLimits, ATableOverTheTablePointLimitIsRefused) {
   // basic_finner's roll-dependent C_l table has 160 grid points.
   const fs::path out = FreshTempDir("limits_table_points");

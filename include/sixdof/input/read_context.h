@@ -15,6 +15,10 @@
 
 namespace sixdof {
 
+/// How an issue of a `--set key.path=value` entry names its key: "--set key.path" as
+/// InputIssue::key_path, with no file and no line.
+inline constexpr std::string_view kSetIssuePrefix = "--set ";
+
 /// Where a value came from.
 struct Origin {
   int line = 0;      ///< 1-based line in the file; 0: set on the command line (--set)
