@@ -14,7 +14,8 @@ file(GLOB_RECURSE SIXDOF_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/study/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/optimization/*.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/identification/*.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/identification/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/*.cc)
 
 add_library(sixdof ${SIXDOF_LIBRARY_SOURCES})
 add_library(sixdof::sixdof ALIAS sixdof)
@@ -30,6 +31,20 @@ target_compile_options(sixdof PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sixdof
   PUBLIC Eigen3::Eigen Ceres::ceres
   PRIVATE tomlplusplus::tomlplusplus NLopt::nlopt PkgConfig::IPOPT)
+
+# MPI for the Monte Carlo distributor (include/sixdof/study/distributor.h), on when found. The
+# glob above always compiles study/mpi_distributor.cc: without SIXDOF_WITH_MPI it is empty. MPI
+# stays private (no MPI type in a public header); GLOBAL: the static library's consumers in
+# other folders (tests/) link MPI::MPI_CXX too. sixdofConfig.cmake finds MPI for them likewise.
+find_package(MPI COMPONENTS CXX GLOBAL)
+option(SIXDOF_WITH_MPI "Distribute Monte Carlo samples on MPI ranks (needs MPI)" ${MPI_CXX_FOUND})
+if(SIXDOF_WITH_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "SIXDOF_WITH_MPI is ON but no MPI (C++) was found")
+  endif()
+  target_link_libraries(sixdof PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sixdof PRIVATE SIXDOF_WITH_MPI=1)
+endif()
 
 file(GLOB SIXDOF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(sixdof_cli ${SIXDOF_CLI_SOURCES})

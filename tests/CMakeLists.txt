@@ -70,6 +70,7 @@ set_tests_properties(regression.shipped_problems PROPERTIES LABELS regression TI
 
 # The installed package seen from a downstream project (ctest -L package).
 add_subdirectory(package)
+add_subdirectory(mpi)
 
 # libFuzzer targets (#15): configure a clang build with
 #   -DSIXDOF_BUILD_FUZZERS=ON -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined"

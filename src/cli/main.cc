@@ -12,6 +12,7 @@
 #include "cli/exit_codes.h"
 #include "cli/fit_command.h"
 #include "cli/measure_command.h"
+#include "cli/montecarlo_command.h"
 #include "cli/optimize_command.h"
 #include "cli/plot_command.h"
 #include "cli/run_command.h"
@@ -24,8 +25,8 @@ int main(int argc, char** argv) {
   using namespace sixdof::cli;
   sixdof::InstallInterruptHandlers();  // first: a signal during start-up is a stop request too
   CLI::App app{"sixdof: six-degree-of-freedom trajectories of unpowered rigid bodies near a "
-               "rotating Earth (after NOLTR 64-225), with design optimization and "
-               "aerodynamic identification."};
+               "rotating Earth (after NOLTR 64-225), with design optimization, aerodynamic "
+               "identification and dispersion analysis."};
   app.set_version_flag("--version", std::string("sixdof ") + SIXDOF_VERSION);
   app.require_subcommand(1);
 
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
   SetUpFitCommand(app, fit_options);
   MeasureOptions measure_options;
   SetUpMeasureCommand(app, measure_options);
+  MonteCarloOptions montecarlo_options;
+  SetUpMonteCarloCommand(app, montecarlo_options);
 
   // An unknown subcommand is named, with the nearest one (CLI11 would say "A subcommand is
   // required" for `sixdof simulate`).
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("plot")) return RunPlotCommand(plot_options);
     if (app.got_subcommand("fit")) return RunFitCommand(fit_options);
     if (app.got_subcommand("measure")) return RunMeasureCommand(measure_options);
+    if (app.got_subcommand("montecarlo")) return RunMonteCarloCommand(montecarlo_options);
   } catch (const sixdof::InputError& e) {
     std::cerr << "sixdof: input error:\n" << e.what() << "\n";
     return kExitInputError;

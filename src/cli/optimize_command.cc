@@ -129,10 +129,7 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
   cmd->add_option("--seed", options.seed, "Seed of the multistart draws")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-iterations", options.max_iterations, "Iteration limit")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--set", options.set_overrides,
-                  "Override a scalar of the base problem by its dotted path (repeatable)")
-      ->take_last()
-      ->allow_extra_args(false);
+  AddBaseSetOption(cmd, options.set_overrides);
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
   AddInputPolicyFlags(cmd, options.input);
 }

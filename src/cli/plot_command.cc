@@ -10,6 +10,7 @@
 #include "cli/validators.h"
 #include "cli/gnuplot_runner.h"
 #include "cli/plot_fit.h"
+#include "cli/plot_montecarlo.h"
 #include "cli/plot_scripts.h"
 #include "sixdof/core/error.h"
 
@@ -94,9 +95,13 @@ std::string RunName(const fs::path& dir) {
 void SetUpPlotCommand(CLI::App& app, PlotOptions& options) {
   CLI::App* plot = app.add_subcommand(
       "plot", "Draw a result folder of `sixdof run` with gnuplot (PNG and SVG): total angle of "
-              "attack with the resonance crossings, the resonance diagram, the alpha-beta rosette.");
+              "attack with the resonance crossings, the resonance diagram, the alpha-beta rosette. "
+              "Also the folders of `sixdof fit` (measured against fitted, residuals) and of "
+              "`sixdof montecarlo` (impact dispersion with its ellipses, and per metric the "
+              "histogram, running mean and most influential input).");
   plot->add_option("result_dir", options.result_dir,
-                   "Result folder holding trajectory.csv (and resonance.csv from run --resonance)")
+                   "Result folder holding trajectory.csv (and resonance.csv from run --resonance), "
+                   "or written by sixdof fit or sixdof montecarlo")
       ->required();
   plot->add_option("--out", options.out_dir, "Folder for the figures (default: RESULT_DIR/plots)")
       ->check(NonEmpty());
@@ -110,6 +115,8 @@ int RunPlotCommand(const PlotOptions& options) {
     throw InputError(InputIssue{dir.string(), "", 0, "",
                                 "a result folder written by sixdof run (no such folder)"});
   if (IsFitResultDir(dir)) return RunFitPlots(dir, options.out_dir, options.gnuplot, options.quiet);
+  if (IsMonteCarloResultDir(dir))
+    return RunMonteCarloPlots(dir, options.out_dir, options.gnuplot, options.quiet);
   PlotInput input;
   input.title = RunName(dir);
   input.trajectory = fs::absolute(dir / "trajectory.csv");

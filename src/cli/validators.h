@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -28,6 +29,14 @@ struct InputPolicyFlags {
   std::uintmax_t max_samples = InputPolicy{}.max_samples;
   double max_run_time_s = InputPolicy{}.max_run_time_s;
 };
+
+/// --set key.path=value (repeatable) for a study file's base problem (optimize, montecarlo).
+inline void AddBaseSetOption(CLI::App* command, std::vector<std::string>& entries) {
+  command->add_option("--set", entries,
+                      "Override a scalar of the base problem by its dotted path (repeatable)")
+      ->take_last()
+      ->allow_extra_args(false);
+}
 
 inline void AddInputPolicyFlags(CLI::App* command, InputPolicyFlags& flags) {
   command->add_flag("--allow-outside-paths", flags.allow_outside_paths,

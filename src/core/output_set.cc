@@ -84,7 +84,7 @@ void OutputSet::Lock() {
   }
   // Ownership, under the lock (another writer's temporaries are never seen half-done).
   if (ownership_ == Ownership::kFolder && !fs::exists(dir / kOutputManifest, error) &&
-      !fs::is_empty(dir, error)) {
+      !fs::exists(dir / kOutputJournal, error) && !fs::is_empty(dir, error)) {
     close(lock_fd_);
     lock_fd_ = -1;
     throw OutputFolderError(dir.string() +

@@ -19,70 +19,16 @@
 #include "sixdof/problem/problem_schema.h"
 #include "sixdof/problem/table_paths.h"
 #include "sixdof/problem/validate_problem.h"
+#include "study/study_base.h"
 
 namespace sixdof {
 namespace {
-
-/// The base problem: a file (relative to the optimization file) or the inline [base], with
-/// the --set entries applied and validated. False when there is none.
-bool LoadBase(OptimizationSpec& spec, const std::vector<std::string>& overrides, ReadScope& scope) {
-  const std::string& file = scope.context().file();
-  const InputNode* inline_base = InlineBaseNode(scope);
-  const bool file_given = scope.Given("optimization.problem");
-  std::optional<ProblemSpec> base;
-  try {
-    if (file_given && inline_base != nullptr) {
-      scope.Issue("optimization.problem",
-                  "either optimization.problem or an inline [base] problem, not both");
-    } else if (file_given) {
-      const ResolvedReference reference = ResolveInputReference(file, spec.base_source);
-      spec.base_source = reference.path.string();
-      if (reference.refused) {
-        scope.Issue("optimization.problem", *reference.refused);
-      } else {
-        base = LoadProblem(reference.path, overrides);
-      }
-    } else if (inline_base != nullptr) {
-      spec.base_source = file + " [base]";
-      base = ReadProblemTree(*inline_base, file, overrides, "base.");
-    } else if (scope.Given("optimization")) {
-      scope.IssueAt(scope.LineOf("optimization"), "optimization.problem", "",
-                    "the base problem: problem = \"file.toml\" or an inline [base] table; "
-                    "required");
-    }
-    if (base && file_given) ValidateProblem(*base);
-    if (base && !file_given) ValidateProblemTree(*base, "base.");
-  } catch (const InputError& error) {
-    for (const InputIssue& issue : error.issues()) scope.context().AddIssue(issue);
-    return false;
-  }
-  if (!base) return false;
-  spec.base = std::move(*base);
-  return true;
-}
-
-/// The base problem's value at a variable's path; an issue when it is not a numeric path.
-std::optional<double> BaseValue(const ProblemSpec& base, const std::string& path, ReadScope& item) {
-  try {
-    return (IsTableScalarPath(path) ? GetTableScalar(base, path) : GetScalar(base, path))
-        .value_or(0.0);  // an optional key that is not set
-  } catch (const InputError&) {
-    std::string expected =
-        "a numeric scalar path of the problem (the --set paths), e.g. aero.fin_cant_deg, "
-        "initial.p_radps, aero.cldelta.constant";
-    if (const auto near = NearestName(path, NumericScalarPaths())) {
-      expected += "; did you mean " + std::string(*near) + "?";
-    }
-    item.Issue("path", expected);
-    return std::nullopt;
-  }
-}
 
 /// Initial value (default: the base problem's), bounds and scale of one variable.
 void CheckVariable(DesignVariableSpec& v, const ProblemSpec* base, std::set<std::string>& seen,
                    ReadScope& item) {
   std::optional<double> value;
-  if (base != nullptr && !(value = BaseValue(*base, v.path, item))) return;
+  if (base != nullptr && !(value = BasePathValue(*base, v.path, item))) return;
   if (!seen.insert(v.path).second) item.Issue("path", "a path not already a variable");
   if (!item.Given("initial")) v.initial = value.value_or(0.0);
   const auto shown = [&](std::string_view key, double number) -> std::optional<std::string> {
@@ -151,7 +97,9 @@ OptimizationSpec ParseOptimization(const std::string& text, const std::string& s
   }
   FinishTable(OptimizationSchema(), &spec, scope);
   spec.solver.line = scope.Given("solver") ? scope.LineOf("solver") : 0;
-  const bool has_base = LoadBase(spec, base_overrides, scope);
+  const bool has_base =
+      LoadStudyBase("optimization", InlineBaseNode(scope), base_overrides, &spec.base_source,
+                    &spec.base, scope);
   std::set<std::string> seen;
   for (std::size_t i = 0; i < spec.variables.size(); ++i) {
     DesignVariableSpec& v = spec.variables[i];

@@ -38,6 +38,34 @@ const KeyInfo& NumericKey(std::string_view path, const std::string& value_text) 
   return *key;
 }
 
+/// "<key>[k]" of a number-list key (wind.speed_mps_table[2]): the key and k.
+std::optional<std::pair<const KeyInfo*, std::size_t>> ListElement(std::string_view path) {
+  const std::size_t open = path.find('[');
+  if (open == std::string_view::npos || path.back() != ']' || open + 2 > path.size() - 1) {
+    return std::nullopt;
+  }
+  const KeyInfo* key = FindKey(path.substr(0, open));
+  if (key == nullptr || key->rule.kind != ValueKind::kNumberList) return std::nullopt;
+  std::size_t k = 0;
+  for (const char c : path.substr(open + 1, path.size() - open - 2)) {
+    if (c < '0' || c > '9' || k > 100'000'000) return std::nullopt;
+    k = 10 * k + static_cast<std::size_t>(c - '0');
+  }
+  return std::pair{key, k};
+}
+
+/// The list of a list-element path, its element checked to exist.
+std::vector<double> ListOf(const ProblemSpec& spec, std::string_view path, const KeyInfo& key,
+                           std::size_t k, const std::string& value_text) {
+  std::vector<double> list = std::get<std::vector<double>>(key.get(&spec));
+  if (k >= list.size()) {
+    ThrowScalarPathError(path, value_text,
+                         "an element of " + key.path + ", which has " +
+                             std::to_string(list.size()) + " (indices from 0)");
+  }
+  return list;
+}
+
 /// problem.name defaults to the stem of the file it was read from.
 void FinishProblem(void* object, ReadScope& scope) {
   if (scope.Given("problem.name")) return;
@@ -73,13 +101,16 @@ std::vector<std::string_view> NumericScalarPaths() {
 }
 
 bool IsRealScalarPath(std::string_view path) {
-  if (IsTableScalarPath(path)) return true;
+  if (IsTableScalarPath(path) || ListElement(path)) return true;
   const KeyInfo* key = FindKey(path);
   return key != nullptr && key->rule.kind == ValueKind::kNumber;
 }
 
 std::optional<double> GetScalar(const ProblemSpec& spec, std::string_view path) {
   if (IsTableScalarPath(path)) return GetTableScalar(spec, path);
+  if (const auto element = ListElement(path)) {
+    return ListOf(spec, path, *element->first, element->second, "")[element->second];
+  }
   const InputValue value = NumericKey(path, "").get(&spec);
   if (const auto* number = std::get_if<double>(&value)) return *number;
   if (const auto* integer = std::get_if<std::int64_t>(&value)) {
@@ -94,6 +125,13 @@ void SetScalar(ProblemSpec& spec, std::string_view path, double value) {
     return;
   }
   const std::string value_text = FormatDouble(value);
+  if (const auto element = ListElement(path)) {
+    std::vector<double> list =
+        ListOf(spec, path, *element->first, element->second, value_text);
+    list[element->second] = value;
+    element->first->set(&spec, list);
+    return;
+  }
   const KeyInfo& key = NumericKey(path, value_text);
   if (key.rule.kind == ValueKind::kNumber) {
     key.set(&spec, value);

@@ -125,7 +125,10 @@ PointRun<T> Evaluator::Run(std::span<const T> x) const {
     for (std::size_t i = 0; i < x.size(); ++i) values[i] = Value(x[i]);
     const ProblemSpec spec = SpecAt(values);
     if (request_.validate) ValidateProblem(spec);
-    Scenario<T> scenario = BuildScenario<T>(spec, space_.Seeds<T>(x));
+    // In double the point is in the spec already; seeds carry derivatives (Jet) only, and a
+    // path the Jet simulation cannot carry (a wind table) is still a valid double parameter.
+    Scenario<T> scenario = BuildScenario<T>(
+        spec, std::is_same_v<T, double> ? ParameterSeeds<T>() : space_.Seeds<T>(x));
     ApplySampling(&scenario);
     (std::is_same_v<T, double> ? double_simulations_ : jet_simulations_)
         .fetch_add(1, std::memory_order_relaxed);

@@ -25,6 +25,11 @@ struct NamedMetric {
   MetricReduce reduce;
 };
 
+/// The reductions that measure along the ground from the launch point (first sample).
+bool IsGroundDistance(MetricReduce r) {
+  return r >= MetricReduce::kRange && r <= MetricReduce::kEast;  // the last five, in order
+}
+
 const std::vector<NamedMetric>& NamedMetricTable() {
   static const std::vector<NamedMetric> table = {
       {"peak_total_aoa_deg", "total_aoa_deg", MetricReduce::kMax},
@@ -35,6 +40,8 @@ const std::vector<NamedMetric>& NamedMetricTable() {
       {"range_m", "", MetricReduce::kRange},
       {"downrange_m", "", MetricReduce::kDownrange},
       {"crossrange_m", "", MetricReduce::kCrossrange},
+      {"impact_north_m", "", MetricReduce::kNorth},
+      {"impact_east_m", "", MetricReduce::kEast},
       {"impact_latitude_deg", "latitude_deg", MetricReduce::kFinal},
       {"impact_longitude_deg", "longitude_deg", MetricReduce::kFinal},
       {"final_spin_radps", "p_radps", MetricReduce::kFinal},
@@ -225,8 +232,7 @@ T Reduce(const MetricSpec& m, const SignalTable<T>& table, const Model<T>& model
   if (runs.empty()) return T(std::numeric_limits<double>::quiet_NaN());
   const std::size_t first = runs.front().first, last = runs.back().second;
 
-  if (m.reduce == MetricReduce::kRange || m.reduce == MetricReduce::kDownrange ||
-      m.reduce == MetricReduce::kCrossrange) {
+  if (IsGroundDistance(m.reduce)) {
     const T rad(units::kDegToRad);
     const auto& lat = table.values.find("latitude_deg")->second;
     const auto& lon = table.values.find("longitude_deg")->second;
@@ -236,6 +242,8 @@ T Reduce(const MetricSpec& m, const SignalTable<T>& table, const Model<T>& model
     const T range = T(2.0 * model.earth.semi_major_axis_m) * atan2(sqrt(a), sqrt(T(1.0) - a));
     if (m.reduce == MetricReduce::kRange) return range;
     const T bearing = atan2(sin(dl) * cos(p2), cos(p1) * sin(p2) - sin(p1) * cos(p2) * cos(dl));
+    if (m.reduce == MetricReduce::kNorth) return range * cos(bearing);
+    if (m.reduce == MetricReduce::kEast) return range * sin(bearing);
     const T off = bearing - table.values.find("azimuth_deg")->second[0] * rad;
     return m.reduce == MetricReduce::kDownrange ? range * cos(off) : range * sin(off);
   }
@@ -355,8 +363,7 @@ std::vector<T> EvaluateMetrics(const std::vector<MetricSpec>& metrics, const Mod
   for (const MetricSpec& m : metrics) {
     if (!m.signal.empty()) needed.insert(m.signal);
     if (m.min_altitude_m || m.max_altitude_m) needed.insert("altitude_m");
-    if (m.reduce == MetricReduce::kRange || m.reduce == MetricReduce::kDownrange ||
-        m.reduce == MetricReduce::kCrossrange) {
+    if (IsGroundDistance(m.reduce)) {
       needed.insert({"latitude_deg", "longitude_deg", "azimuth_deg"});
     }
   }

@@ -4,6 +4,7 @@
 #   deck/<deck>         sixdof deck on every card deck, and deck_toml/<deck> with --to-toml
 #   optimize/<name>     sixdof optimize on every optimization file
 #   fit/<name>          sixdof fit on every fit file
+#   montecarlo/<name>   sixdof montecarlo on every Monte Carlo file (16 samples, with --linear)
 #   plot/<job>          sixdof plot of a run with resonance.csv and of a fit
 # Exit codes are recorded in OUT_DIR/exit_codes.txt. Used by compare.sh to prove that a
 # refactoring changed no result (issue #10, item 5).
@@ -20,7 +21,7 @@ job() {  # job NAME COMMAND...
   "$@" >"$out/$name.log" 2>&1
   echo "$name $?" >>"$codes"
 }
-for problem in $(find problems -name '*.toml' ! -name optimize.toml ! -name fit.toml | sort); do
+for problem in $(find problems -name '*.toml' ! -name optimize.toml ! -name fit.toml ! -name montecarlo.toml | sort); do
   name=run/${problem#problems/}
   name=${name%.toml}
   mkdir -p "$out/$(dirname "$name")"
@@ -34,6 +35,11 @@ done
 for file in $(find problems -name optimize.toml | sort); do
   name=$(basename "$(dirname "$file")")
   job "optimize_$name" "$sixdof" optimize "$file" --quiet --out "$out/optimize/$name"
+done
+for file in $(find problems -name montecarlo.toml | sort); do
+  name=$(basename "$(dirname "$file")")
+  job "montecarlo_$name" "$sixdof" montecarlo "$file" --samples 16 --linear --no-plots --quiet \
+    --out "$out/montecarlo/$name"
 done
 for file in $(find problems -name fit.toml | sort); do
   name=$(basename "$(dirname "$file")")

@@ -35,6 +35,9 @@ class OutputFolderError : public std::runtime_error {
 
 /// The name of the manifest of owned files in an output folder.
 inline constexpr const char* kOutputManifest = ".sixdof-outputs";
+/// The journal of a run in progress (montecarlo/sample_journal.h): a folder holding one is
+/// sixdof's, like one with a manifest (an interrupted first run has no manifest yet).
+inline constexpr const char* kOutputJournal = ".sixdof-journal";
 
 class OutputSet {
  public:

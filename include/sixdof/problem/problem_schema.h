@@ -47,6 +47,9 @@ std::vector<std::string_view> NumericScalarPaths();
 /// "<table>.constant", "<table>.values[k]"): what a fit can estimate.
 bool IsRealScalarPath(std::string_view path);
 
+/// Besides the numeric keys and the table scalars, one element of a number-list key is a
+/// scalar path: "<key>[k]", k from 0 (wind.speed_mps_table[2], wind.east_mps_table[0]).
+///
 /// The value of a numeric scalar key; std::nullopt for an optional key that is not set.
 /// Throws InputError for an unknown or non-numeric path.
 std::optional<double> GetScalar(const ProblemSpec& spec, std::string_view path);

@@ -24,6 +24,10 @@
 //                 convention of the report's eqs 29-30; ~0.3 % from the ellipsoidal geodesic)
 //   downrange_m, crossrange_m   range_m resolved along / to the right of the launch azimuth
 //                 (the initial sample's azimuth_deg)
+//   impact_north_m, impact_east_m   range_m resolved along local north / east at the launch
+//                 point (the great-circle bearing from the first to the last sample): the
+//                 azimuthal equidistant plane of the launch site, where the Monte Carlo draws
+//                 its dispersion ellipses
 //
 // Windows: samples with start_time_s <= t <= end_time_s and min_altitude_m <= h <=
 // max_altitude_m (each optional). "final"/"initial" are the last/first sample in the window.
@@ -76,7 +80,7 @@ namespace sixdof {
 
 enum class MetricReduce {
   kMax, kMin, kFinal, kInitial, kMean, kIntegral, kIntegralSquare,
-  kFlightTime, kRange, kDownrange, kCrossrange,
+  kFlightTime, kRange, kDownrange, kCrossrange, kNorth, kEast,
 };
 
 enum class PeakSmoothing { kNone, kSoftmax, kPNorm };
