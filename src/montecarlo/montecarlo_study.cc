@@ -73,7 +73,7 @@ std::vector<SampleRecord> RunSamples(const MonteCarloStudy& study,
   const std::size_t workers =
       static_cast<std::size_t>(distributor.ranks()) * distributor.threads_per_rank();
   std::size_t block = options.block;
-  if (block == 0) block = std::clamp<std::size_t>(indices.size() / (4 * workers), 1, 64);
+  if (block == 0) block = std::clamp<std::size_t>(indices.size() / (16 * workers), 1, 16);
   std::vector<std::size_t> positions(indices.size());
   for (std::size_t k = 0; k < positions.size(); ++k) positions[k] = k;
   std::vector<SampleRecord> records;

@@ -52,7 +52,7 @@ class MonteCarloStudy {
 };
 
 struct SampleRunOptions {
-  std::size_t block = 0;  ///< 0: automatic (about 4 blocks per worker, 1 to 64 samples)
+  std::size_t block = 0;  ///< 0: automatic (about 16 blocks per worker, 1 to 16 samples: a short tail)
   std::function<void(const SampleRecord&)> on_record;  ///< coordinator, each record once
   std::function<bool()> stop;                          ///< e.g. SIGINT: no new blocks
 };
