@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -27,6 +28,18 @@ fs::path DefaultOut(const std::string& file, const std::string& name) {
   // problems/montecarlo/<name>/montecarlo.toml -> results/<name>/
   if (path.stem() == "montecarlo" && !name.empty()) return fs::path("results") / name;
   return fs::path("results") / path.stem();
+}
+
+/// Every core of the machine, shared by the ranks an MPI launcher started on it (OpenMPI's
+/// OMPI_COMM_WORLD_LOCAL_SIZE, MPICH's MPI_LOCALNRANKS).
+int DefaultThreads() {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (const char* name : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"}) {
+    const char* value = std::getenv(name);
+    const long ranks = value != nullptr ? std::strtol(value, nullptr, 10) : 0;
+    if (ranks > 0) return std::max(1, cores / static_cast<int>(std::min<long>(ranks, cores)));
+  }
+  return cores;
 }
 
 /// "17,942" -> {17, 942}, each < samples.
@@ -121,7 +134,8 @@ void SetUpMonteCarloCommand(CLI::App& app, MonteCarloOptions& options) {
   cmd->add_option("--samples", options.samples, "Number of samples (default: the file's)")
       ->check(CLI::Range(1L, 1'000'000'000L));
   cmd->add_option("--threads", options.threads,
-                  "Threads per process (default: every core; under mpirun, per rank)")
+                  "Threads per process (default: every core, shared by the ranks an MPI "
+                  "launcher started on the machine)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--block", options.block,
                   "Samples per work block handed to a thread or rank (default: the file's, or "
@@ -269,9 +283,7 @@ class Session {
 
 int RunMonteCarloCommand(const MonteCarloOptions& options) {
   ApplyInputPolicy(options.input);
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = options.threads > 0 ? options.threads : DefaultThreads();
   const std::unique_ptr<Distributor> distributor = MakeDistributor(threads);
   Session session(options, *distributor);
   if (const int code = session.Prepare(); code != kExitOk) return code;
