@@ -10,6 +10,7 @@
 
 #include "cli/deck_command.h"
 #include "cli/exit_codes.h"
+#include "cli/export_command.h"
 #include "cli/fit_command.h"
 #include "cli/measure_command.h"
 #include "cli/montecarlo_command.h"
@@ -44,6 +45,8 @@ int main(int argc, char** argv) {
   SetUpMeasureCommand(app, measure_options);
   MonteCarloOptions montecarlo_options;
   SetUpMonteCarloCommand(app, montecarlo_options);
+  ExportOptions export_options;
+  SetUpExportCommand(app, export_options);
 
   // An unknown subcommand is named, with the nearest one (CLI11 would say "A subcommand is
   // required" for `sixdof simulate`).
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("fit")) return RunFitCommand(fit_options);
     if (app.got_subcommand("measure")) return RunMeasureCommand(measure_options);
     if (app.got_subcommand("montecarlo")) return RunMonteCarloCommand(montecarlo_options);
+    if (app.got_subcommand("export")) return RunExportCommand(export_options);
   } catch (const sixdof::InputError& e) {
     std::cerr << "sixdof: input error:\n" << e.what() << "\n";
     return kExitInputError;

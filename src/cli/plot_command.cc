@@ -12,6 +12,7 @@
 #include "cli/plot_fit.h"
 #include "cli/plot_montecarlo.h"
 #include "cli/plot_scripts.h"
+#include "cli/result_text.h"
 #include "sixdof/core/error.h"
 
 namespace sixdof::cli {
@@ -49,30 +50,6 @@ TrajectoryColumns ReadTrajectoryColumns(const fs::path& path) {
   return columns;
 }
 
-/// The JSON string starting after the opening quote at text[at]: escapes decoded (\uXXXX of a
-/// control character as '?'); std::nullopt when it does not end on the line.
-std::optional<std::string> JsonString(const std::string& text, std::size_t at) {
-  std::string value;
-  for (std::size_t i = at; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '"') return value;
-    if (c != '\\') {
-      value += c;
-      continue;
-    }
-    if (++i >= text.size()) return std::nullopt;
-    switch (text[i]) {
-      case 'n': value += '\n'; break;
-      case 't': value += '\t'; break;
-      case 'r': value += '\r'; break;
-      case 'b': value += '\b'; break;
-      case 'f': value += '\f'; break;
-      case 'u': value += '?'; i += 4; break;
-      default: value += text[i];  // \" \\ \/
-    }
-  }
-  return std::nullopt;
-}
 
 /// The problem name from summary.json ("problem": "..."), else the folder's name. It is a
 /// gnuplot argument, never script text.

@@ -1,5 +1,7 @@
 #include "cli/plot_montecarlo_data.h"
 
+#include "cli/result_text.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -17,22 +19,6 @@ const Row kSummaryColumns = {"metric", "column", "n", "mean", "std", "p1", "p5",
                              "above", "below", "influential_input", "influential_column", "rank_correlation"};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The next CSV record of `in` into *fields; false at the end. A field may be quoted ("" is a
-/// quote; commas and line breaks inside, as in samples.csv's message).
-bool NextRecord(std::istream& in, Row* fields) {
-  std::streambuf* buf = in.rdbuf();
-  fields->assign(1, "");
-  bool quoted = false, any = false;
-  for (int c; (c = buf->sbumpc()) != std::char_traits<char>::eof();) {
-    any = true;
-    if (quoted && c == '"' && buf->sgetc() == '"') fields->back() += static_cast<char>(buf->sbumpc());
-    else if (c == '"') quoted = !quoted;
-    else if (!quoted && c == ',') fields->emplace_back();
-    else if (!quoted && c == '\n') break;
-    else if (quoted || c != '\r') fields->back() += static_cast<char>(c);
-  }
-  return any;
-}
 
 }  // namespace
 
@@ -63,11 +49,11 @@ std::vector<Row> ReadTable(const fs::path& file, const Row& columns, const std::
   std::ifstream in(file, std::ios::binary);
   const std::string expected = what + " with the columns " + Join(columns);
   if (!in) throw InputError(InputIssue{file.string(), "", 0, "", expected + " (no such file)"});
-  if (!NextRecord(in, header) ||
+  if (!NextCsvRecord(in, header) ||
       !std::all_of(columns.begin(), columns.end(), [&](const auto& c) { return Find(*header, c) > 0; }))
     throw InputError(InputIssue{file.string(), "", 1, Join(*header), expected});
   std::vector<Row> rows;
-  for (Row f; NextRecord(in, &f);)
+  for (Row f; NextCsvRecord(in, &f);)
     if (f.size() > 1 || !f[0].empty()) rows.push_back(f);
   return rows;
 }
@@ -113,9 +99,9 @@ long ScanSamples(const fs::path& file, int status, int north, int east, std::vec
                  Box* box) {
   std::ifstream in(file, std::ios::binary);
   Row f;
-  NextRecord(in, &f);  // the header
+  NextCsvRecord(in, &f);  // the header
   long points = 0;
-  while (NextRecord(in, &f)) {
+  while (NextCsvRecord(in, &f)) {
     if (Text(f, status) != "ok") continue;
     for (Metric& m : *metrics) {
       const double v = Cell(f, m.column);

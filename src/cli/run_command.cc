@@ -1,13 +1,19 @@
 #include "cli/run_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "cli/exit_codes.h"
 #include "cli/validators.h"
+#include "sixdof/core/error.h"
+#include "sixdof/input/nearest_name.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/validate_problem.h"
+#include "sixdof/simulation/flight_summary.h"
 #include "sixdof/study/run_problem.h"
 
 namespace sixdof::cli {
@@ -37,6 +43,48 @@ void PrintResonanceEvents(const ResonanceReport& report) {
   }
 }
 
+/// --columns: OutputColumn indices, time_s first (named or not), the others in the order
+/// given; empty without the flag. InputError naming every unknown or repeated column.
+std::vector<int> SelectColumns(const std::vector<std::string>& names) {
+  if (names.empty()) return {};
+  const auto& known = OutputColumnNames();
+  const std::vector<std::string_view> candidates(known.begin(), known.end());
+  std::vector<int> columns = {kColTime};
+  std::vector<InputIssue> issues;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    const int c = FindOutputColumn(name);
+    if (c < 0) {
+      std::string expected = "a trajectory.csv column";
+      if (const auto near = NearestName(name, candidates)) {
+        expected += "; did you mean " + std::string(*near) + "?";
+      } else {
+        expected += ": one of";
+        for (std::string_view k : known) expected += " " + std::string(k);
+      }
+      issues.push_back({"", "--columns", 0, name, expected});
+    } else if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), name) !=
+               names.begin() + static_cast<std::ptrdiff_t>(i)) {
+      issues.push_back({"", "--columns", 0, name, "each column once"});
+    } else if (c != kColTime) {
+      columns.push_back(c);
+    }
+  }
+  if (!issues.empty()) throw InputError(std::move(issues));
+  return columns;
+}
+
+/// "apogee 1234.5 m at t = 20.3 s, impact 5678.9 m downrange, -1.2 m crossrange, flight time
+/// 67.97 s" (over the output samples, as summary.json).
+std::string FlightLine(const FlightSummary& f) {
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(1) << "apogee " << f.apogee[kColAltitude] << " m at t = "
+       << std::setprecision(2) << f.apogee[kColTime] << " s, impact " << std::setprecision(1)
+       << f.impact[kColDownrange] << " m downrange, " << f.impact[kColCrossrange]
+       << " m crossrange, flight time " << std::setprecision(2) << f.flight_time_s << " s";
+  return line.str();
+}
+
 }  // namespace
 
 void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
@@ -52,6 +100,10 @@ void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
                   "--set initial.velocity_east_mps=300 (repeatable)")
       ->take_last()
       ->allow_extra_args(false);
+  run->add_option("--columns", options.columns,
+                  "Write only these trajectory.csv columns, comma-separated, in this order "
+                  "(time_s always first, whether named or not)")
+      ->delimiter(',');
   run->add_flag("--resonance", options.resonance,
                 "Also write resonance.csv (linear theory along the trajectory) and the "
                 "resonance crossings in summary.json (as [analysis] resonance = true)");
@@ -63,6 +115,7 @@ int RunRunCommand(const RunCommandOptions& options) {
   ApplyInputPolicy(options.input);
   ProblemSpec spec = LoadProblem(options.problem_file, options.set_overrides);
   ValidateProblem(spec);
+  const std::vector<int> columns = SelectColumns(options.columns);
   const std::filesystem::path out =
       options.out_dir.empty()
           ? std::filesystem::path("results") / std::filesystem::path(options.problem_file).stem()
@@ -78,14 +131,15 @@ int RunRunCommand(const RunCommandOptions& options) {
     std::cerr << "sixdof run: interrupted (signal " << InterruptSignal() << "); nothing written\n";
     return ExitInterrupted();
   }
-  AddRunFiles(spec, run, &files);
+  AddRunFiles(spec, run, &files, columns);
   files.Commit();
 
   const SimulationResult<double>& result = run.result;
   if (!options.quiet) {
+    const FlightSummary flight = SummarizeFlight(CalcOutputRows(run.scenario.model, result));
     std::cout << "sixdof run: " << ToString(result.status) << " (" << ToString(result.reason)
               << ") at t = " << result.final_sample().time_s << " s after "
-              << result.stats.steps << " steps; wrote " << out.string()
+              << result.stats.steps << " steps; " << FlightLine(flight) << "; wrote " << out.string()
               << (run.resonance ? "/{trajectory.csv,resonance.csv,summary.json,problem.resolved.toml}\n"
                                 : "/{trajectory.csv,summary.json,problem.resolved.toml}\n");
     if (run.resonance) PrintResonanceEvents(*run.resonance);

@@ -1,5 +1,6 @@
 #pragma once
-// `sixdof run PROBLEM.toml [--out DIR] [--set key.path=value]... [--resonance]`
+// `sixdof run PROBLEM.toml [--out DIR] [--set key.path=value]... [--columns a,b,...]
+// [--resonance]`
 
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@ struct RunCommandOptions {
   std::string problem_file;
   std::string out_dir;  ///< default results/<problem file stem>/
   std::vector<std::string> set_overrides;
+  std::vector<std::string> columns;  ///< trajectory.csv columns to write; empty: all
   bool resonance = false;  ///< also resonance.csv + summary "resonance" ([analysis] resonance)
   bool quiet = false;
 };

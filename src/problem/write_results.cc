@@ -1,37 +1,75 @@
 #include "sixdof/problem/write_results.h"
 
 #include <fstream>
+#include <initializer_list>
 #include <stdexcept>
+#include <vector>
 
 #include "sixdof/analysis/resonance_report.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
+#include "sixdof/simulation/flight_summary.h"
 #include "sixdof/simulation/output_row.h"
 
 namespace sixdof {
 
-std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResult<double>& result) {
+std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResult<double>& result,
+                                std::span<const int> columns) {
+  std::vector<int> all;
+  if (columns.empty()) {
+    for (int c = 0; c < kNumOutputColumns; ++c) all.push_back(c);
+    columns = all;
+  }
   std::string text;
   const auto& names = OutputColumnNames();
-  for (std::size_t i = 0; i < names.size(); ++i) {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i > 0) text += ',';
-    text += names[i];
+    text += names[static_cast<std::size_t>(columns[i])];
   }
   text += '\n';
-  for (const TrajectorySample<double>& sample : result.samples) {
-    const OutputRow<double> row = CalcOutputRow(model, sample);
-    for (std::size_t i = 0; i < row.size(); ++i) {
+  for (const OutputRow<double>& row : CalcOutputRows(model, result)) {
+    for (std::size_t i = 0; i < columns.size(); ++i) {
       if (i > 0) text += ',';
-      text += FormatNumber(row[i]);
+      text += FormatNumber(row[static_cast<std::size_t>(columns[i])]);
     }
     text += '\n';
   }
   return text;
 }
 
+namespace {
+
+/// `columns` of `row` under their trajectory.csv names.
+void WriteColumns(const OutputRow<double>& row, std::initializer_list<int> columns, JsonWriter* j) {
+  const auto& names = OutputColumnNames();
+  for (int c : columns) j->Number(names[static_cast<std::size_t>(c)], row[c]);
+}
+
+/// Apogee, terminal point, flight time and the peaks of Mach number and dynamic pressure.
+void WriteFlightFigures(const FlightSummary& f, JsonWriter* j) {
+  j->Number("flight_time_s", f.flight_time_s);
+  j->BeginObject("apogee");
+  WriteColumns(f.apogee, {kColTime, kColAltitude, kColDownrange}, j);
+  j->EndObject();
+  j->BeginObject("impact");
+  WriteColumns(f.impact, {kColTime, kColLatitude, kColLongitude, kColLaunchNorth, kColLaunchEast,
+                          kColDownrange, kColCrossrange, kColGroundRange}, j);
+  j->Number("speed_mps", f.impact[kColSpeedEarth]);
+  j->Number("flight_path_angle_deg", f.impact[kColFlightPathAngle]);
+  j->EndObject();
+  j->BeginObject("max_mach").Number("value", f.max_mach.value).Number("time_s", f.max_mach.time_s).EndObject();
+  j->BeginObject("max_dynamic_pressure_pa")
+      .Number("value", f.max_dynamic_pressure_pa.value)
+      .Number("time_s", f.max_dynamic_pressure_pa.time_s)
+      .EndObject();
+}
+
+}  // namespace
+
 std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
                               const SimulationResult<double>& result, double wall_time_s,
                               const ResonanceReport* resonance) {
+  const FlightSummary flight = SummarizeFlight(CalcOutputRows(scenario.model, result));
   JsonWriter j;
   j.BeginObject();
   j.BeginObject("program").String("name", "sixdof").String("version", SIXDOF_VERSION).EndObject();
@@ -39,33 +77,23 @@ std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& s
   j.String("status", ToString(result.status));
   j.String("termination_reason", ToString(result.reason));
   j.String("message", result.message);
-  const OutputRow<double> last = CalcOutputRow(scenario.model, result.final_sample());
+  const OutputRow<double>& last = flight.impact;
   j.Number("termination_time_s", last[kColTime]);
 
   j.BeginObject("final_state");
-  const auto& names = OutputColumnNames();
-  for (int c : {kColTime, kColAltitude, kColLatitude, kColLongitude, kColVelocityNorth,
-                kColVelocityEast, kColVelocityDown, kColSpeedEarth, kColAirspeed, kColMach,
-                kColFlightPathAngle, kColAzimuth, kColTotalAoa, kColRoll, kColPitch, kColYaw, kColP,
-                kColQ, kColR}) {
-    j.Number(names[static_cast<std::size_t>(c)], last[c]);
-  }
+  WriteColumns(last, {kColTime, kColAltitude, kColLatitude, kColLongitude, kColVelocityNorth,
+                      kColVelocityEast, kColVelocityDown, kColSpeedEarth, kColAirspeed, kColMach,
+                      kColFlightPathAngle, kColAzimuth, kColTotalAoa, kColRoll, kColPitch, kColYaw,
+                      kColP, kColQ, kColR}, &j);
   j.EndObject();
 
   // Peak over the output samples.
-  double peak = -1.0, peak_time = 0.0;
-  for (const TrajectorySample<double>& sample : result.samples) {
-    const double aoa = CalcOutputRow(scenario.model, sample)[kColTotalAoa];
-    if (aoa > peak) {
-      peak = aoa;
-      peak_time = sample.time_s;
-    }
-  }
   j.BeginObject("peak_total_aoa")
-      .Number("value_deg", peak)
-      .Number("time_s", peak_time)
+      .Number("value_deg", flight.peak_total_aoa_deg.value)
+      .Number("time_s", flight.peak_total_aoa_deg.time_s)
       .String("over", "output samples")
       .EndObject();
+  WriteFlightFigures(flight, &j);
   if (resonance != nullptr) WriteResonanceJson(*resonance, &j);
 
   const IntegratorStats& st = result.stats;

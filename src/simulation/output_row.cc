@@ -23,7 +23,8 @@ const std::array<std::string_view, kNumOutputColumns>& OutputColumnNames() {
       "moment_body_x_nm", "moment_body_y_nm", "moment_body_z_nm",
       "roll_nonrolling_deg", "density_kgpm3", "pressure_pa", "temperature_k",
       "speed_of_sound_mps", "gravity_mps2", "aero_roll_rate_radps", "range_longitudinal_m",
-      "range_latitudinal_m", "step_s"};
+      "range_latitudinal_m", "step_s", "north_m", "east_m", "up_m", "downrange_m",
+      "crossrange_m", "ground_range_m"};
   return names;
 }
 
@@ -35,8 +36,48 @@ int FindOutputColumn(std::string_view name) {
   return -1;
 }
 
+namespace {
+
+/// Eq 34 with (u, v, w) = V_A in the integration frame and F the aerodynamic force. The rate
+/// of the plane of the angle of attack grows as 1 / alpha_bar near alpha_bar = 0 (the cross
+/// flow v, w passes the axis); below kMinAeroRollAngle the plane is set by round-off and the
+/// rate is undefined: NaN, not a number of 1e15.
 template <typename T>
-OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sample) {
+T AeroRollRate(const Model<T>& model, const FlightCondition<T>& fc, const AeroLoads<T>& loads,
+               const StateVector<T>& y) {
+  const Vec3<T>& va = fc.aero.v_air_B;
+  const T cross2 = va.y() * va.y() + va.z() * va.z();
+  const Vec3<T> f_m = loads.force_B / model.mass.mass_kg;
+  constexpr double kMinAeroRollAngle = 1e-8;  // rad: 1e8 times the round-off of v / V
+  const double sin2_min = kMinAeroRollAngle * kMinAeroRollAngle * Value(va.squaredNorm());
+  if (!(Value(cross2) > sin2_min)) return T(std::numeric_limits<double>::quiet_NaN());
+  return (va.z() * (f_m.y() - y(state_index::kRates + 2) * va.x()) -
+          va.y() * (f_m.z() + y(state_index::kRates + 1) * va.x())) / cross2 +
+         y(state_index::kRates);
+}
+
+/// The launch-relative columns; NaN without a launch point.
+template <typename T>
+void SetLaunchRelative(const Model<T>& model, const FlightCondition<T>& fc,
+                       const LaunchPoint<T>* launch, OutputRow<T>* row) {
+  if (launch == nullptr) {
+    for (int c = kColLaunchNorth; c <= kColGroundRange; ++c) {
+      (*row)[c] = T(std::numeric_limits<double>::quiet_NaN());
+    }
+    return;
+  }
+  const LaunchRelativePosition<T> r = CalcLaunchRelative(model.earth, *launch, fc.p_E, fc.geodetic);
+  (*row)[kColLaunchNorth] = r.north_m;
+  (*row)[kColLaunchEast] = r.east_m;
+  (*row)[kColLaunchUp] = r.up_m;
+  (*row)[kColDownrange] = r.downrange_m;
+  (*row)[kColCrossrange] = r.crossrange_m;
+  (*row)[kColGroundRange] = r.ground_range_m;
+}
+
+template <typename T>
+OutputRow<T> CalcRow(const Model<T>& model, const TrajectorySample<T>& sample,
+                     const LaunchPoint<T>* launch) {
   using std::atan2;
   const T deg(units::kRadToDeg);
   FlightCondition<T> fc;
@@ -88,21 +129,7 @@ OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sam
   T roll_nr_deg = roll_nr * deg;  // eq 11: 0 <= phi' < 360
   roll_nr_deg -= T(360.0 * std::floor(Value(roll_nr_deg) / 360.0));
   row[kColRollNonrolling] = roll_nr_deg;
-  // Eq 34 with (u, v, w) = V_A in the integration frame and F the aerodynamic force. The
-  // rate of the plane of the angle of attack grows as 1 / alpha_bar near alpha_bar = 0 (the
-  // cross flow v, w passes the axis); below kMinAeroRollAngle the plane is set by round-off
-  // and the rate is undefined: NaN, not a number of 1e15.
-  const Vec3<T>& va = fc.aero.v_air_B;
-  const T cross2 = va.y() * va.y() + va.z() * va.z();
-  const Vec3<T> f_m = loads.force_B / model.mass.mass_kg;
-  constexpr double kMinAeroRollAngle = 1e-8;  // rad: 1e8 times the round-off of v / V
-  const double sin2_min = kMinAeroRollAngle * kMinAeroRollAngle * Value(va.squaredNorm());
-  row[kColAeroRollRate] =
-      !(Value(cross2) > sin2_min)
-          ? T(std::numeric_limits<double>::quiet_NaN())
-          : (va.z() * (f_m.y() - y(state_index::kRates + 2) * va.x()) -
-             va.y() * (f_m.z() + y(state_index::kRates + 1) * va.x())) / cross2 +
-                y(state_index::kRates);
+  row[kColAeroRollRate] = AeroRollRate(model, fc, loads, y);
   // Eqs 29-32.
   T tau = fc.geodetic.longitude_rad;
   if (Value(tau) < 0.0) tau += T(2.0 * units::kPi);
@@ -114,10 +141,39 @@ OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sam
   row[kColSpeedOfSound] = fc.air.speed_of_sound_mps;
   row[kColGravity] = model.earth.CalcGravity(PositionI(y)).norm();
   row[kColStep] = T(sample.step_s);
+  SetLaunchRelative(model, fc, launch, &row);
   return row;
 }
 
-template OutputRow<double> CalcOutputRow<double>(const Model<double>&, const TrajectorySample<double>&);
-template OutputRow<Jet> CalcOutputRow<Jet>(const Model<Jet>&, const TrajectorySample<Jet>&);
+}  // namespace
+
+template <typename T>
+OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sample,
+                           const LaunchPoint<T>& launch) {
+  return CalcRow(model, sample, &launch);
+}
+
+template <typename T>
+OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sample) {
+  return CalcRow<T>(model, sample, nullptr);
+}
+
+template <typename T>
+std::vector<OutputRow<T>> CalcOutputRows(const Model<T>& model, const SimulationResult<T>& result) {
+  std::vector<OutputRow<T>> rows;
+  if (result.samples.empty()) return rows;
+  const LaunchPoint<T> launch = CalcLaunchPoint(model, result);
+  rows.reserve(result.samples.size());
+  for (const TrajectorySample<T>& sample : result.samples) rows.push_back(CalcRow(model, sample, &launch));
+  return rows;
+}
+
+#define SIXDOF_INSTANTIATE_OUTPUT_ROW(T)                                                        \
+  template OutputRow<T> CalcOutputRow<T>(const Model<T>&, const TrajectorySample<T>&,           \
+                                         const LaunchPoint<T>&);                                \
+  template OutputRow<T> CalcOutputRow<T>(const Model<T>&, const TrajectorySample<T>&);          \
+  template std::vector<OutputRow<T>> CalcOutputRows<T>(const Model<T>&, const SimulationResult<T>&);
+SIXDOF_INSTANTIATE_OUTPUT_ROW(double)
+SIXDOF_INSTANTIATE_OUTPUT_ROW(Jet)
 
 }  // namespace sixdof

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "sixdof/core/error.h"
@@ -85,6 +86,10 @@ void Evaluator::Complete(const Scenario<T>& s, const SimulationResult<T>& result
   run->steps = result.stats.steps;
   const double t0 = Value(s.initial_time_s);
   std::size_t j = 0;
+  std::optional<LaunchPoint<T>> launch;  // the first sample's, for the launch-relative columns
+  if (!request_.sample_times_s.empty() && !result.samples.empty()) {
+    launch = CalcLaunchPoint(s.model, result);
+  }
   for (const double t : request_.sample_times_s) {
     const TrajectorySample<T>* sample = nullptr;
     if (t <= t0) {
@@ -98,7 +103,7 @@ void Evaluator::Complete(const Scenario<T>& s, const SimulationResult<T>& result
       run->message = EndedBefore(result, t);
       return;
     }
-    run->rows.push_back(CalcOutputRow(s.model, *sample));
+    run->rows.push_back(CalcOutputRow(s.model, *sample, *launch));
   }
   if (!result.ok()) {
     run->status = PointStatus::kSimulationFailed;

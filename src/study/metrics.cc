@@ -4,12 +4,14 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "sixdof/analysis/linear_aero.h"
 #include "sixdof/core/scalar.h"
 #include "sixdof/core/units.h"
 #include "sixdof/dynamics/flight_condition.h"
+#include "sixdof/environment/great_circle.h"
 #include "sixdof/simulation/output_row.h"
 #include "study/hermite_peaks.h"
 
@@ -139,13 +141,15 @@ SignalTable<T> ComputeSignals(const std::set<std::string, std::less<>>& needed,
     table.values[s].reserve(result.samples.size());
     need_row = need_row || SourceOf(s) == Source::kRow;
   }
+  std::optional<LaunchPoint<T>> launch;  // of the launch-relative columns
+  if (need_row && !result.samples.empty()) launch = CalcLaunchPoint(model, result);
   for (const TrajectorySample<T>& sample : result.samples) {
     table.time.push_back(sample.time_s);
     if (needed.empty()) continue;
     const FlightCondition<T> fc =
         CalcFlightCondition(model, sample.time_s, sample.state, ConditionDetail::kFull);
     OutputRow<T> row;
-    if (need_row) row = CalcOutputRow(model, sample);
+    if (need_row) row = CalcOutputRow(model, sample, *launch);
     for (const std::string& s : needed) {
       std::vector<T>& out = table.values[s];
       switch (SourceOf(s)) {
@@ -222,10 +226,8 @@ T PNorm(const std::vector<T>& t, const std::vector<T>& y,
 
 template <typename T>
 T Reduce(const MetricSpec& m, const SignalTable<T>& table, const Model<T>& model) {
-  using std::atan2;
   using std::cos;
   using std::sin;
-  using std::sqrt;
   const std::vector<T>& t = table.time;
   if (m.reduce == MetricReduce::kFlightTime) return t.back() - t.front();
   const auto runs = WindowRuns(m, table);
@@ -237,11 +239,9 @@ T Reduce(const MetricSpec& m, const SignalTable<T>& table, const Model<T>& model
     const auto& lat = table.values.find("latitude_deg")->second;
     const auto& lon = table.values.find("longitude_deg")->second;
     const T p1 = lat[0] * rad, p2 = lat[last] * rad, dl = (lon[last] - lon[0]) * rad;
-    const T sp = sin(T(0.5) * (p2 - p1)), sl = sin(T(0.5) * dl);
-    const T a = sp * sp + cos(p1) * cos(p2) * sl * sl;
-    const T range = T(2.0 * model.earth.semi_major_axis_m) * atan2(sqrt(a), sqrt(T(1.0) - a));
+    const T range = GreatCircleDistance(p1, p2, dl, model.earth.semi_major_axis_m);
     if (m.reduce == MetricReduce::kRange) return range;
-    const T bearing = atan2(sin(dl) * cos(p2), cos(p1) * sin(p2) - sin(p1) * cos(p2) * cos(dl));
+    const T bearing = GreatCircleBearing(p1, p2, dl);
     if (m.reduce == MetricReduce::kNorth) return range * cos(bearing);
     if (m.reduce == MetricReduce::kEast) return range * sin(bearing);
     const T off = bearing - table.values.find("azimuth_deg")->second[0] * rad;

@@ -31,8 +31,9 @@ RunResult RunProblem(const ProblemSpec& spec, const RunOptions& options) {
   return RunScenario(PrepareRun(spec, options), options);
 }
 
-void AddRunFiles(const ProblemSpec& spec, const RunResult& run, OutputSet* out) {
-  out->Add("trajectory.csv", FormatTrajectoryCsv(run.scenario.model, run.result));
+void AddRunFiles(const ProblemSpec& spec, const RunResult& run, OutputSet* out,
+                 std::span<const int> columns) {
+  out->Add("trajectory.csv", FormatTrajectoryCsv(run.scenario.model, run.result, columns));
   if (run.resonance) out->Add("resonance.csv", FormatResonanceCsv(run.resonance->rows));
   out->Add("summary.json", FormatSummaryJson(spec, run.scenario, run.result, run.wall_time_s,
                                              run.resonance ? &*run.resonance : nullptr));

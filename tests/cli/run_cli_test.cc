@@ -55,7 +55,10 @@ TEST(CliTest, RunWritesTheThreeFilesWithTheRequiredColumns) {
         "r_radps", "position_eci_x_m", "position_eci_y_m", "position_eci_z_m",
         "velocity_eci_x_mps", "velocity_eci_y_mps", "velocity_eci_z_mps", "force_body_x_n",
         "force_body_y_n", "force_body_z_n", "moment_body_x_nm", "moment_body_y_nm",
-        "moment_body_z_nm", "step_s"}) {
+        "moment_body_z_nm", "roll_nonrolling_deg", "density_kgpm3", "pressure_pa",
+        "temperature_k", "speed_of_sound_mps", "gravity_mps2", "aero_roll_rate_radps",
+        "range_longitudinal_m", "range_latitudinal_m", "step_s", "north_m", "east_m", "up_m",
+        "downrange_m", "crossrange_m", "ground_range_m"}) {
     EXPECT_TRUE(t.Has(column)) << column;
   }
   EXPECT_GT(t.rows(), 100u);
@@ -63,6 +66,10 @@ TEST(CliTest, RunWritesTheThreeFilesWithTheRequiredColumns) {
   EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"termination_reason\": \"altitude\""), std::string::npos);
   EXPECT_NE(summary.find("\"peak_total_aoa\""), std::string::npos);
+  for (const char* key : {"\"flight_time_s\"", "\"apogee\"", "\"impact\"", "\"max_mach\"",
+                          "\"max_dynamic_pressure_pa\""}) {
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  }
   EXPECT_NE(summary.find("\"rhs_evaluations\""), std::string::npos);
   EXPECT_NE(summary.find("\"version\": \"" SIXDOF_VERSION "\""), std::string::npos);
 }

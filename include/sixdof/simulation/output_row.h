@@ -9,12 +9,28 @@
 // aero_roll_rate_radps is the report's eq 34 (aerodynamic forces only, as printed there), NaN
 // where the total angle of attack is below 1e-8 rad (the rate of an undefined plane);
 // range_longitudinal_m and range_latitudinal_m are eqs 29-30, R_E tau_E (tau_E in [0, 360))
-// and R_E psi_E, with R_E the sphere's radius or the ellipsoid's semi-major axis.
+// and R_E psi_E, with R_E the sphere's radius or the ellipsoid's semi-major axis: angles
+// scaled to lengths, not distances from the launch point.
+//
+// Launch-relative columns (simulation/launch_frame.h; the launch point is the first sample,
+// the initial state), all in m, Earth-fixed:
+//   north_m, east_m, up_m      the displacement from the launch point in its local tangent
+//                              plane (north/east/up axes of the launch point's local vertical:
+//                              geodetic on WGS-84, geocentric on the sphere); up_m of a point
+//                              on the surface s away is ~ -s^2 / (2 R)
+//   downrange_m, crossrange_m  (north_m, east_m) along / to the right of the launch azimuth
+//                              (the first sample's azimuth_deg; north when its horizontal
+//                              speed is below 1e-6 m/s, a drop or a vertical launch)
+//   ground_range_m             great-circle distance from the launch latitude/longitude on the
+//                              sphere of radius a (semi-major axis), as study metrics' range_m
+// They come after step_s, so that the earlier columns keep their numbers.
 
 #include <array>
 #include <string_view>
+#include <vector>
 
 #include "sixdof/dynamics/vehicle_model.h"
+#include "sixdof/simulation/launch_frame.h"
 #include "sixdof/simulation/simulation_result.h"
 
 namespace sixdof {
@@ -31,6 +47,7 @@ enum OutputColumn : int {
   kColMomentBodyX, kColMomentBodyY, kColMomentBodyZ,
   kColRollNonrolling, kColDensity, kColPressure, kColTemperature, kColSpeedOfSound,
   kColGravity, kColAeroRollRate, kColRangeLongitudinal, kColRangeLatitudinal, kColStep,
+  kColLaunchNorth, kColLaunchEast, kColLaunchUp, kColDownrange, kColCrossrange, kColGroundRange,
   kNumOutputColumns
 };
 
@@ -43,8 +60,19 @@ int FindOutputColumn(std::string_view name);
 template <typename T>
 using OutputRow = std::array<T, kNumOutputColumns>;
 
-/// All output quantities of one sample.
+/// All output quantities of one sample of a flight launched at `launch` (CalcLaunchPoint of
+/// its first sample).
+template <typename T>
+OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sample,
+                           const LaunchPoint<T>& launch);
+
+/// The same without a launch point: the launch-relative columns (kColLaunchNorth ...
+/// kColGroundRange) are NaN; every other column is as above.
 template <typename T>
 OutputRow<T> CalcOutputRow(const Model<T>& model, const TrajectorySample<T>& sample);
+
+/// The rows of every sample of a simulated flight (launch point: its first sample).
+template <typename T>
+std::vector<OutputRow<T>> CalcOutputRows(const Model<T>& model, const SimulationResult<T>& result);
 
 }  // namespace sixdof

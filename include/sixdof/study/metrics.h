@@ -21,9 +21,12 @@
 //   steady_spin_radps = initial:steady_spin_radps (at the window start: the launch by default)
 //   range_m       great-circle distance from the first to the last sample on a sphere of
 //                 radius R_E (the sphere's radius, or the WGS-84 semi-major axis: the
-//                 convention of the report's eqs 29-30; ~0.3 % from the ellipsoidal geodesic)
+//                 convention of the report's eqs 29-30; ~0.3 % from the ellipsoidal geodesic;
+//                 environment/great_circle.h, as trajectory.csv's ground_range_m)
 //   downrange_m, crossrange_m   range_m resolved along / to the right of the launch azimuth
-//                 (the initial sample's azimuth_deg)
+//                 (the initial sample's azimuth_deg); trajectory.csv's columns of the same
+//                 names are the tangent-plane ones (simulation/launch_frame.h), as metrics
+//                 final:downrange_m, final:crossrange_m
 //   impact_north_m, impact_east_m   range_m resolved along local north / east at the launch
 //                 point (the great-circle bearing from the first to the last sample): the
 //                 azimuthal equidistant plane of the launch site, where the Monte Carlo draws

@@ -5,6 +5,7 @@
 // reported trajectories through here.
 
 #include <optional>
+#include <span>
 
 #include "sixdof/analysis/resonance_report.h"
 #include "sixdof/core/output_set.h"
@@ -36,8 +37,10 @@ RunResult RunScenario(Scenario<double> scenario, const RunOptions& options = {})
 /// PrepareRun + RunScenario.
 RunResult RunProblem(const ProblemSpec& spec, const RunOptions& options = {});
 
-/// The files of `sixdof run`: trajectory.csv, resonance.csv (with the analysis), summary.json
-/// and problem.resolved.toml.
-void AddRunFiles(const ProblemSpec& spec, const RunResult& run, OutputSet* out);
+/// The files of `sixdof run`: trajectory.csv (every column, or only `columns`: OutputColumn
+/// indices in their order, problem/write_results.h), resonance.csv (with the analysis),
+/// summary.json and problem.resolved.toml.
+void AddRunFiles(const ProblemSpec& spec, const RunResult& run, OutputSet* out,
+                 std::span<const int> columns = {});
 
 }  // namespace sixdof

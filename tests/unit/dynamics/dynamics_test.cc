@@ -75,8 +75,8 @@ TEST(DynamicsTest, DoubleAndJetTakeTheSameStepsAndValues) {
       EXPECT_PRED2(near, rd.samples[k].state(i), rj.samples[k].state(i).a) << k << " " << i;
     }
   }
-  const OutputRow<double> od = CalcOutputRow(sd.model, rd.final_sample());
-  const OutputRow<Jet> oj = CalcOutputRow(sj.model, rj.final_sample());
+  const OutputRow<double> od = CalcOutputRow(sd.model, rd.final_sample(), CalcLaunchPoint(sd.model, rd));
+  const OutputRow<Jet> oj = CalcOutputRow(sj.model, rj.final_sample(), CalcLaunchPoint(sj.model, rj));
   for (int c = 0; c < kNumOutputColumns; ++c) {
     if (c == kColStep) continue;
     if (c == kColAeroRollRate) {
@@ -85,10 +85,12 @@ TEST(DynamicsTest, DoubleAndJetTakeTheSameStepsAndValues) {
       EXPECT_NEAR(od[c], oj[c].a, 1e-9 * (1.0 + std::abs(od[c])));
       continue;
     }
-    if (c == kColRangeLongitudinal || c == kColRangeLatitudinal) {
+    if (c == kColRangeLongitudinal || c == kColRangeLatitudinal ||
+        (c >= kColLaunchNorth && c <= kColGroundRange)) {
       // R_E times an angle formed from Earth-fixed coordinates that cancel to a few metres out
-      // of 6.4e6 m: the absolute round-off is ~1e-9 m.
-      EXPECT_NEAR(od[c], oj[c].a, 1e-8);
+      // of 6.4e6 m, or differences of such coordinates (the launch-relative columns): the
+      // absolute round-off is ~1e-9 m.
+      EXPECT_NEAR(od[c], oj[c].a, 1e-8) << OutputColumnNames()[static_cast<std::size_t>(c)];
       continue;
     }
     EXPECT_PRED2(near, od[c], oj[c].a) << c;
@@ -124,12 +126,12 @@ TEST(DynamicsTest, AdDerivativesOfTheImpactPointMatchCentralDifferences) {
   ASSERT_TRUE(rj.ok());
   ASSERT_EQ(rj.reason, TerminationReason::kAltitude);
   const Scenario<Jet> sj = Cannonball<Jet>(Jet(cd, 0), Jet(ve, 1), Jet(vu, 2));
-  const OutputRow<Jet> oj = CalcOutputRow(sj.model, rj.final_sample());
+  const OutputRow<Jet> oj = CalcOutputRow(sj.model, rj.final_sample(), CalcLaunchPoint(sj.model, rj));
 
   const auto final_row = [](double c, double e, double u) {
     const Scenario<double> s = Cannonball<double>(c, e, u);
     const SimulationResult<double> r = Simulate(s);
-    return CalcOutputRow(s.model, r.final_sample());
+    return CalcOutputRow(s.model, r.final_sample(), CalcLaunchPoint(s.model, r));
   };
   // Central differences with relative steps of 1e-5: truncation ~1e-10 relative, and the
   // integration error at 1e-12 tolerance perturbs each difference by ~1e-12/1e-5 = 1e-7 of the
@@ -141,7 +143,9 @@ TEST(DynamicsTest, AdDerivativesOfTheImpactPointMatchCentralDifferences) {
     minus[k] -= steps[k];
     const OutputRow<double> rp = final_row(plus[0], plus[1], plus[2]);
     const OutputRow<double> rm = final_row(minus[0], minus[1], minus[2]);
-    for (int c : {kColTime, kColLongitude, kColVelocityEast, kColVelocityDown}) {
+    // The launch-relative columns carry the derivatives too (launch point in T).
+    for (int c : {kColTime, kColLongitude, kColVelocityEast, kColVelocityDown, kColLaunchEast,
+                  kColLaunchUp, kColDownrange, kColGroundRange}) {
       const double fd = (rp[c] - rm[c]) / (2 * steps[k]);
       EXPECT_NEAR(oj[c].v[k], fd, 1e-5 * std::abs(fd) + 1e-9)
           << "column " << OutputColumnNames()[static_cast<std::size_t>(c)] << " parameter " << k;
