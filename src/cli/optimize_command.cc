@@ -180,8 +180,10 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
                 << Fixed(exact_before[k]) << " -> " << Fixed(exact_after[k]) << " (exact)\n";
     }
     for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+      const std::string bound = BoundReached(spec.variables[i], result.x[i]);
       std::cout << "  " << spec.variables[i].path << " = " << Fixed(result.x[i], 8) << "  (initial "
-                << Fixed(spec.variables[i].initial) << ")\n";
+                << Fixed(spec.variables[i].initial) << (bound.empty() ? "" : "; at the " + bound + " bound")
+                << ")\n";
     }
     if (before.ok && after.ok) {
       std::cout << "  peak total angle of attack " << Fixed(before.peak_total_aoa_deg, 4) << " deg -> "

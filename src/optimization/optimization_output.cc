@@ -117,7 +117,11 @@ void WriteVariables(const OptimizationSpec& spec, const OptimizationResult& resu
     j.BeginObject().String("path", v.path).Number("value", result.x[i]).Number("initial", v.initial);
     NumberOrNull(j, "lower", v.lower);
     NumberOrNull(j, "upper", v.upper);
-    j.Number("scale", v.scale).EndObject();
+    j.Number("scale", v.scale);
+    const std::string bound = BoundReached(v, result.x[i]);
+    if (bound.empty()) j.Null("at_bound");
+    else j.String("at_bound", bound);
+    j.EndObject();
   }
   j.EndArray();
 }

@@ -27,6 +27,13 @@ std::string ConstraintSpec::Label() const {
   return text;
 }
 
+const char* BoundReached(const DesignVariableSpec& v, double x) {
+  const double tolerance = 1e-6 * v.scale;
+  if (std::isfinite(v.lower) && x <= v.lower + tolerance) return "lower";
+  if (std::isfinite(v.upper) && x >= v.upper - tolerance) return "upper";
+  return "";
+}
+
 const std::vector<std::string>& KnownAlgorithms() {
   static const std::vector<std::string> names = {"ipopt",     "LD_SLSQP",   "LD_MMA",  "LN_COBYLA",
                                                  "LN_BOBYQA", "GN_DIRECT_L", "GN_ISRES"};

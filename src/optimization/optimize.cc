@@ -60,11 +60,16 @@ void CheckOutcome(const DesignProblem& problem, StartResult* r) {
   }
   const double violation = problem.MaxViolation(r->at_x);
   const double tol = 10.0 * problem.spec().solver.constraint_tolerance;
-  if (violation > tol && r->status != OptimizationStatus::kUnbounded) {
-    r->status = OptimizationStatus::kInfeasible;
-    r->message += "; the constraints are violated by " + std::to_string(violation) +
-                  " (scaled) at the best point found: no feasible design within the bounds";
+  if (violation <= tol || r->status == OptimizationStatus::kUnbounded) return;
+  if (r->status == OptimizationStatus::kMaxIterations || r->status == OptimizationStatus::kInterrupted) {
+    // Stopped by a limit: not a proof that no feasible design exists.
+    r->message += "; the constraints are still violated by " + FormatNumber(violation) +
+                  " (scaled) at the best point found when the limit was reached";
+    return;
   }
+  r->status = OptimizationStatus::kInfeasible;
+  r->message += "; the constraints are violated by " + FormatNumber(violation) +
+                " (scaled) at the best point found: no feasible design within the bounds";
 }
 
 }  // namespace

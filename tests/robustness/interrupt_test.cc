@@ -36,10 +36,16 @@ CommandResult RunAndSignal(const std::string& arguments, const char* signal, dou
 }
 
 TEST(Interrupt, AnOptimizationKeepsTheBestPointSoFar) {
-  const fs::path out = FreshTempDir("interrupt_optimize") / "result";
-  const CommandResult r = RunAndSignal(
-      "optimize problems/optimize/finner_resonance/optimize.toml --multistart 40 --quiet --out " + out.string(),
-      "INT", 3.0);
+  const fs::path dir = FreshTempDir("interrupt_optimize");
+  const fs::path out = dir / "result", log = dir / "progress.log";
+  // SIGINT once the second start has begun (its first iteration line on stderr): a best point
+  // exists then however loaded the machine is (a fixed delay raced the first start under load).
+  const CommandResult r = RunCommand(
+      "cd '" + SourceDir().string() + "' && ('" + CliPath().string() +
+      "' optimize problems/optimize/finner_resonance/optimize.toml --multistart 40 --out " +
+      out.string() + " 2>" + log.string() + " >/dev/null & pid=$!; until grep -q 'start 1 iter 1 ' " +
+      log.string() + " 2>/dev/null || ! kill -0 $pid 2>/dev/null; do sleep 0.05; done; kill -INT $pid; "
+      "wait $pid)");
   EXPECT_EQ(r.exit_code, 130) << r.output;
   const std::string json = ReadFile(out / "optimization.json");
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json.substr(0, 800);

@@ -94,6 +94,10 @@ struct OptimizationSpec {
   SolverSpec solver;
 };
 
+/// "lower" or "upper" when x is within 1e-6 of the variable's scale of that bound (the solver
+/// stopped against it: its derivative there is not zero), else "".
+const char* BoundReached(const DesignVariableSpec& variable, double x);
+
 /// Whether the algorithm name is one of the supported ones, and its kind.
 bool IsKnownAlgorithm(const std::string& algorithm);
 bool UsesGradient(const std::string& algorithm);  ///< ipopt, LD_*

@@ -209,6 +209,13 @@ TEST(OptimizerTest, InfeasibleSetUpIsReported) {
                              "[[constraints]]\nmetric = \"range_m\"\nlower = 1e6\nscale = 1e3\n";
     DesignProblem problem(Parse(text));
     const OptimizationResult r = Optimize(problem);
+    if (algorithm == "LN_COBYLA") {
+      // COBYLA spends its 40 evaluations: a limit, not a proof of infeasibility; the message
+      // says the constraints were still violated (issue #14 item 8).
+      EXPECT_EQ(r.status, OptimizationStatus::kMaxIterations) << r.message;
+      EXPECT_NE(r.message.find("still violated"), std::string::npos) << r.message;
+      continue;
+    }
     EXPECT_EQ(r.status, OptimizationStatus::kInfeasible) << algorithm << ": " << r.message;
     EXPECT_NE(r.message.find("violated"), std::string::npos) << r.message;
   }
