@@ -179,7 +179,9 @@ class Session {
         if (!o_.only.empty() && o_.resume) {
           throw InputError(InputIssue{"", "--only", 0, o_.only, "either --only or --resume"});
         }
-        if (!o_.only.empty()) ParseOnly(o_.only, spec_->samples);  // before anything is written
+        // The wanted samples, checked before anything is written: --only's, else all.
+        if (!o_.only.empty()) wanted_ = ParseOnly(o_.only, spec_->samples);
+        for (long i = 0; o_.only.empty() && i < spec_->samples; ++i) wanted_.push_back(i);
         files_.emplace(out_);
         files_->Lock();
         study_.emplace(*spec_);
@@ -208,27 +210,24 @@ class Session {
 
   /// The samples to run (the wanted ones the journal does not hold), on every rank.
   void Plan() {
-    std::vector<std::uint64_t> todo;
+    std::vector<std::uint64_t> pending;
     if (coordinator_) {
-      std::vector<std::uint64_t> wanted;
-      if (!o_.only.empty()) wanted = ParseOnly(o_.only, spec_->samples);
-      for (long i = 0; o_.only.empty() && i < spec_->samples; ++i) wanted.push_back(i);
-      for (const std::uint64_t i : wanted) {
+      for (const std::uint64_t i : wanted_) {
         const auto it = journal_->records().find(i);
-        if (it == journal_->records().end()) todo.push_back(i);
+        if (it == journal_->records().end()) pending.push_back(i);
         else records_.push_back(it->second);
       }
       if (!o_.quiet && !records_.empty()) {
         std::cerr << "montecarlo: resuming: " << records_.size() << " samples from the journal, "
-                  << todo.size() << " to run\n";
+                  << pending.size() << " to run\n";
       }
     }
-    todo_ = IndicesOf(d_.Broadcast(IndexText(todo)));
+    pending_ = IndicesOf(d_.Broadcast(IndexText(pending)));
   }
 
   /// Runs the samples; false when interrupted (the journal keeps what was done).
   bool Run() {
-    ProgressLine progress("montecarlo", todo_.size(), o_.quiet || !coordinator_);
+    ProgressLine progress("montecarlo", pending_.size(), o_.quiet || !coordinator_);
     SampleRunOptions run;
     run.block = static_cast<std::size_t>(spec_->block);
     run.stop = [] { return InterruptRequested(); };
@@ -236,12 +235,12 @@ class Session {
       journal_->Append(r);
       progress.Tick(!r.ok());
     };
-    const std::vector<SampleRecord> fresh = RunSamples(*study_, todo_, d_, run);
+    const std::vector<SampleRecord> fresh = RunSamples(*study_, pending_, d_, run);
     progress.Finish();
     records_.insert(records_.end(), fresh.begin(), fresh.end());
     std::sort(records_.begin(), records_.end(),
               [](const SampleRecord& a, const SampleRecord& b) { return a.index < b.index; });
-    return fresh.size() == todo_.size();
+    return fresh.size() == pending_.size();
   }
 
   /// The coordinator's files, plots and summary; the exit code.
@@ -275,7 +274,8 @@ class Session {
   std::optional<OutputSet> files_;
   std::optional<SampleJournal> journal_;
   fs::path out_;
-  std::vector<std::uint64_t> todo_;
+  std::vector<std::uint64_t> wanted_;   ///< coordinator: the samples of the result
+  std::vector<std::uint64_t> pending_;  ///< every rank: those the journal does not hold
   std::vector<SampleRecord> records_;
 };
 

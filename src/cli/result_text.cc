@@ -36,7 +36,7 @@ bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line
 }
 
 /// The JSON string whose text starts at text[at] (after the opening quote), escapes decoded;
-/// std::nullopt when it does not end. \uXXXX of the basic plane only (others as '?').
+/// std::nullopt when it does not end; a \u escape of the basic plane only (others as '?').
 std::optional<std::string> JsonString(std::string_view text, std::size_t at) {
   std::string value;
   for (std::size_t i = at; i < text.size(); ++i) {

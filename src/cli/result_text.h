@@ -16,7 +16,7 @@ namespace sixdof::cli {
 bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line = nullptr);
 
 /// The JSON string whose text starts at text[at] (after the opening quote), escapes decoded;
-/// std::nullopt when it does not end. \uXXXX of the basic plane only (others as '?').
+/// std::nullopt when it does not end; a \u escape of the basic plane only (others as '?').
 std::optional<std::string> JsonString(std::string_view text, std::size_t at);
 
 }  // namespace sixdof::cli
