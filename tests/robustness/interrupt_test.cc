@@ -35,17 +35,24 @@ CommandResult RunAndSignal(const std::string& arguments, const char* signal, dou
                     std::to_string(seconds) + " '" + CliPath().string() + "' " + arguments);
 }
 
+/// Runs the CLI with `arguments` (stdout discarded, stderr to `log`) from the repository root and
+/// sends `signal` once `marker` appears in `log`: the command has then reached the state the test
+/// needs however loaded the machine is (a fixed delay raced the start-up under load).
+CommandResult RunAndSignalAt(const std::string& arguments, const fs::path& log, const std::string& marker,
+                             const char* signal) {
+  return RunCommand("cd '" + SourceDir().string() + "' && ('" + CliPath().string() + "' " + arguments + " 2>'" +
+                    log.string() + "' >/dev/null & pid=$!; until grep -q '" + marker + "' '" + log.string() +
+                    "' 2>/dev/null || ! kill -0 $pid 2>/dev/null; do sleep 0.05; done; kill -" + signal +
+                    " $pid; wait $pid)");
+}
+
 TEST(Interrupt, AnOptimizationKeepsTheBestPointSoFar) {
   const fs::path dir = FreshTempDir("interrupt_optimize");
   const fs::path out = dir / "result", log = dir / "progress.log";
-  // SIGINT once the second start has begun (its first iteration line on stderr): a best point
-  // exists then however loaded the machine is (a fixed delay raced the first start under load).
-  const CommandResult r = RunCommand(
-      "cd '" + SourceDir().string() + "' && ('" + CliPath().string() +
-      "' optimize problems/optimize/finner_resonance/optimize.toml --multistart 40 --out " +
-      out.string() + " 2>" + log.string() + " >/dev/null & pid=$!; until grep -q 'start 1 iter 1 ' " +
-      log.string() + " 2>/dev/null || ! kill -0 $pid 2>/dev/null; do sleep 0.05; done; kill -INT $pid; "
-      "wait $pid)");
+  // SIGINT once the second start has begun (its first iteration line): a best point exists then.
+  const CommandResult r = RunAndSignalAt(
+      "optimize problems/optimize/finner_resonance/optimize.toml --multistart 40 --out " + out.string(), log,
+      "start 1 iter 1 ", "INT");
   EXPECT_EQ(r.exit_code, 130) << r.output;
   const std::string json = ReadFile(out / "optimization.json");
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json.substr(0, 800);
@@ -66,9 +73,10 @@ TEST(Interrupt, AFitKeepsItsLastIterate) {
     text.insert(text.find(key) + key.size(), "max_step_s = 5e-5\n");
     std::ofstream(dir / shot) << text;
   }
-  const fs::path out = dir / "result";
-  const CommandResult r = RunAndSignal("fit " + (dir / "fit.toml").string() + " --quiet --out " + out.string(),
-                                       "TERM", 3.0);
+  const fs::path out = dir / "result", log = dir / "progress.log";
+  // SIGTERM once the first iteration is done: an iterate exists then.
+  const CommandResult r =
+      RunAndSignalAt("fit " + (dir / "fit.toml").string() + " --out " + out.string(), log, "iteration   1:", "TERM");
   EXPECT_EQ(r.exit_code, 143) << r.output;
   const std::string json = ReadFile(out / "fit.json");
   EXPECT_NE(json.find("\"termination\": \"INTERRUPTED\""), std::string::npos) << json.substr(0, 800);
