@@ -58,6 +58,9 @@ if(SIXDOF_BUILD_BENCHMARKS)
   # Instruction counts of the right-hand side under callgrind (bench/rhs_count.cc).
   add_executable(sixdof_rhs_count bench/rhs_count.cc bench/bench_scenarios.cc)
   target_link_libraries(sixdof_rhs_count PRIVATE sixdof::sixdof sixdof_test_support)
+  # The robust design's objective along one variable (bench/robust_sweep.cc).
+  add_executable(sixdof_robust_sweep bench/robust_sweep.cc)
+  target_link_libraries(sixdof_robust_sweep PRIVATE sixdof::sixdof)
 endif()
 
 # Regression proof of refactorings: every shipped problem against recorded fingerprints.

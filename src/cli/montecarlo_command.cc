@@ -7,6 +7,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli/default_threads.h"
 #include "cli/exit_codes.h"
 #include "cli/plot_montecarlo.h"
 #include "cli/progress.h"
@@ -28,18 +29,6 @@ fs::path DefaultOut(const std::string& file, const std::string& name) {
   // problems/montecarlo/<name>/montecarlo.toml -> results/<name>/
   if (path.stem() == "montecarlo" && !name.empty()) return fs::path("results") / name;
   return fs::path("results") / path.stem();
-}
-
-/// Every core of the machine, shared by the ranks an MPI launcher started on it (OpenMPI's
-/// OMPI_COMM_WORLD_LOCAL_SIZE, MPICH's MPI_LOCALNRANKS).
-int DefaultThreads() {
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (const char* name : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"}) {
-    const char* value = std::getenv(name);
-    const long ranks = value != nullptr ? std::strtol(value, nullptr, 10) : 0;
-    if (ranks > 0) return std::max(1, cores / static_cast<int>(std::min<long>(ranks, cores)));
-  }
-  return cores;
 }
 
 /// "17,942" -> {17, 942}, each < samples.

@@ -5,13 +5,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
+#include "cli/default_threads.h"
 #include "cli/exit_codes.h"
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
 #include "sixdof/optimization/optimize.h"
+#include "sixdof/optimization/robust_validation.h"
 #include "sixdof/optimization/write_optimization.h"
 
 namespace sixdof::cli {
@@ -97,6 +101,98 @@ int CheckGradient(DesignProblem& problem, double step) {
   return kExitOk;
 }
 
+/// The robust design's validation: the nominal counterpart solved from the same start, then
+/// both optima (or the one optimum of a problem with only nominal terms) on the M samples.
+RobustValidation Validate(const DesignProblem& problem, const OptimizationResult& result,
+                          Distributor& distributor, bool quiet) {
+  std::vector<std::pair<std::string, std::vector<double>>> designs = {
+      {problem.spec().IsRobust() ? "robust" : "optimum", result.x}};
+  if (problem.spec().IsRobust()) {
+    DesignProblem nominal(NominalCounterpart(problem.spec()));
+    const OptimizationResult r = Optimize(nominal, {});
+    if (!quiet) {
+      std::cerr << "optimize: the nominal counterpart (statistics replaced by the undispersed flight): "
+                << ToString(r.status) << ", x = [";
+      for (std::size_t i = 0; i < r.x.size(); ++i) std::cerr << (i > 0 ? ", " : "") << Fixed(r.x[i], 7);
+      std::cerr << "]\n";
+    }
+    designs.emplace_back("nominal", r.x);
+  }
+  if (!quiet) {
+    std::cerr << "optimize: validating on " << problem.spec().dispersion.validation_samples.value_or(0)
+              << " independent samples (seed " << problem.spec().dispersion.validation_seed.value_or(0) << ")\n";
+  }
+  return ValidateDesigns(problem.spec(), designs, distributor);
+}
+
+void PrintValidation(const RobustValidation& v) {
+  std::cout << "  validation on " << v.samples << " independent samples (P50 / P95 / P99, 95 % interval of P95):\n";
+  for (std::size_t m = 0; m < v.metrics.size(); ++m) {
+    for (const ValidatedDesign& d : v.designs) {
+      const SampleSummary& s = d.summaries[m];
+      std::cout << "    " << v.metrics[m].name << " " << d.name << ": " << Fixed(s.percentiles[2].value, 4) << " / "
+                << Fixed(s.percentiles[3].value, 4) << " [" << Fixed(s.percentiles[3].lower, 4) << ", "
+                << Fixed(s.percentiles[3].upper, 4) << "] / " << Fixed(s.percentiles[4].value, 4);
+      if (d.failures > 0) std::cout << "  (" << d.failures << " failed)";
+      std::cout << "\n";
+    }
+  }
+}
+
+/// The printed summary: status, before/after of every term, the optimum, the validation.
+void PrintSummary(const DesignProblem& problem, const OptimizationResult& result, const OptimizationReport& report,
+                  double wall, const std::filesystem::path& out, const RobustValidation* validation) {
+  const OptimizationSpec& spec = problem.spec();
+  const FlightReport& before = report.before;
+  const FlightReport& after = report.after;
+  const std::vector<double>& exact_before = report.exact_before;
+  const std::vector<double>& exact_after = report.exact_after;
+  std::cout << "sixdof optimize: " << ToString(result.status) << " (" << result.message << ")\n"
+            << "  solver " << result.solver << ", " << result.iterations << " iterations, "
+            << result.simulations << " simulations, " << Fixed(result.wall_time_s, 3)
+            << " s in the solver, " << Fixed(wall, 3) << " s in all\n";
+  if (result.initial.ok && result.optimum.ok) {
+    std::cout << "  objective " << Fixed(problem.UserObjective(result.initial)) << " -> "
+              << Fixed(problem.UserObjective(result.optimum)) << "\n";
+  }
+  const OptimizationSpec& solved = problem.spec();  // with the resolved smoothing widths
+  for (std::size_t k = 0; k < exact_before.size(); ++k) {
+    const bool term = k < solved.objective.size();
+    const MetricSpec& m = term ? solved.objective[k].metric : solved.constraints[k - solved.objective.size()].metric;
+    const StatisticSpec& statistic =
+        term ? solved.objective[k].statistic : solved.constraints[k - solved.objective.size()].statistic;
+    std::cout << "  " << (term ? "objective term " : "constraint ")
+              << (term ? statistic.Label(m.name) : solved.constraints[k - solved.objective.size()].Label()) << ": ";
+    if (statistic.IsNominal()) {
+      std::cout << Fixed(exact_before[k]) << " -> " << Fixed(exact_after[k]) << " (exact)\n";
+    } else if (result.initial.ok && result.optimum.ok) {
+      std::cout << Fixed(result.initial.metrics[k]) << " -> " << Fixed(result.optimum.metrics[k]) << " ("
+                << problem.samples()->size() << " samples; the nominal flight's " << m.name << " "
+                << Fixed(exact_before[k]) << " -> " << Fixed(exact_after[k]) << ")\n";
+    }
+  }
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    const std::string bound = BoundReached(spec.variables[i], result.x[i]);
+    std::cout << "  " << spec.variables[i].path << " = " << Fixed(result.x[i], 8) << "  (initial "
+              << Fixed(spec.variables[i].initial) << (bound.empty() ? "" : "; at the " + bound + " bound")
+              << ")\n";
+  }
+  if (before.ok && after.ok) {
+    std::cout << "  peak total angle of attack " << Fixed(before.peak_total_aoa_deg, 4) << " deg -> "
+              << Fixed(after.peak_total_aoa_deg, 4) << " deg";
+    if (before.peak_amplification && after.peak_amplification) {
+      std::cout << "; resonance amplification " << Fixed(*before.peak_amplification, 4) << " -> "
+                << Fixed(*after.peak_amplification, 4);
+    }
+    std::cout << "\n";
+  }
+  std::cout << "  results: " << out.string()
+            << "/{optimization.json,optimization.csv,optimum.toml,trajectory.csv,summary.json}\n"
+            << "  plots:   " << (out / "plots").string() << "/{total_aoa.svg,convergence.svg"
+            << (validation ? ",validation.svg" : "") << "}\n";
+  if (validation) PrintValidation(*validation);
+}
+
 }  // namespace
 
 void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
@@ -129,6 +225,10 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
   cmd->add_option("--seed", options.seed, "Seed of the multistart draws")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-iterations", options.max_iterations, "Iteration limit")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", options.threads,
+                  "Threads flying a robust design's dispersion samples (default: every core; the "
+                  "result is the same bit for bit)")
+      ->check(CLI::Range(1, 1024));
   AddBaseSetOption(cmd, options.set_overrides);
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
   AddInputPolicyFlags(cmd, options.input);
@@ -140,6 +240,11 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   OptimizationSpec spec = LoadOptimization(options.file, options.set_overrides, options.algorithm);
   ApplyOverrides(options, spec);
   DesignProblem problem(spec);
+  std::unique_ptr<Distributor> distributor;
+  if (spec.dispersion.enabled()) {
+    distributor = MakeLocalDistributor(options.threads > 0 ? options.threads : DefaultThreads());
+    problem.set_distributor(distributor.get());
+  }
   if (options.check_gradient) {
     return CheckGradient(problem, options.fd_step);
   }
@@ -155,48 +260,16 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
     callbacks.on_iteration = [&](const IterationRecord& r) { std::cerr << ProgressLine(problem, r) << "\n"; };
   }
   const OptimizationResult result = Optimize(problem, callbacks);
-  const OptimizationReport report = AddOptimizationFiles(problem, result, &files);
+  std::optional<RobustValidation> validation;
+  if (spec.dispersion.enabled() && spec.dispersion.validation_samples.value_or(0) > 0 &&
+      result.status != OptimizationStatus::kInterrupted && result.x.size() == spec.variables.size()) {
+    validation = Validate(problem, result, *distributor, options.quiet);
+  }
+  const OptimizationReport report = AddOptimizationFiles(problem, result, &files, validation ? &*validation : nullptr);
   files.Commit();
-  const FlightReport& before = report.before;
-  const FlightReport& after = report.after;
-  const std::vector<double>& exact_before = report.exact_before;
-  const std::vector<double>& exact_after = report.exact_after;
-
   if (!options.quiet) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-    std::cout << "sixdof optimize: " << ToString(result.status) << " (" << result.message << ")\n"
-              << "  solver " << result.solver << ", " << result.iterations << " iterations, "
-              << result.simulations << " simulations, " << Fixed(result.wall_time_s, 3)
-              << " s in the solver, " << Fixed(wall, 3) << " s in all\n";
-    if (result.initial.ok && result.optimum.ok) {
-      std::cout << "  objective " << Fixed(problem.UserObjective(result.initial)) << " -> "
-                << Fixed(problem.UserObjective(result.optimum)) << "\n";
-    }
-    for (std::size_t k = 0; k < exact_before.size(); ++k) {
-      const bool term = k < spec.objective.size();
-      const MetricSpec& m = term ? spec.objective[k].metric : spec.constraints[k - spec.objective.size()].metric;
-      std::cout << "  " << (term ? "objective term " : "constraint ")
-                << (term ? m.name : spec.constraints[k - spec.objective.size()].Label()) << ": "
-                << Fixed(exact_before[k]) << " -> " << Fixed(exact_after[k]) << " (exact)\n";
-    }
-    for (std::size_t i = 0; i < spec.variables.size(); ++i) {
-      const std::string bound = BoundReached(spec.variables[i], result.x[i]);
-      std::cout << "  " << spec.variables[i].path << " = " << Fixed(result.x[i], 8) << "  (initial "
-                << Fixed(spec.variables[i].initial) << (bound.empty() ? "" : "; at the " + bound + " bound")
-                << ")\n";
-    }
-    if (before.ok && after.ok) {
-      std::cout << "  peak total angle of attack " << Fixed(before.peak_total_aoa_deg, 4) << " deg -> "
-                << Fixed(after.peak_total_aoa_deg, 4) << " deg";
-      if (before.peak_amplification && after.peak_amplification) {
-        std::cout << "; resonance amplification " << Fixed(*before.peak_amplification, 4) << " -> "
-                  << Fixed(*after.peak_amplification, 4);
-      }
-      std::cout << "\n";
-    }
-    std::cout << "  results: " << out.string()
-              << "/{optimization.json,optimization.csv,optimum.toml,trajectory.csv,summary.json}\n"
-              << "  plots:   " << (out / "plots").string() << "/{total_aoa.svg,convergence.svg}\n";
+    PrintSummary(problem, result, report, wall, out, validation ? &*validation : nullptr);
   }
   if (result.status == OptimizationStatus::kInterrupted) return ExitInterrupted();
   return result.status == OptimizationStatus::kConverged ? kExitOk : kExitNumericalFailure;

@@ -23,6 +23,7 @@ struct OptimizeOptions {
   int multistart = 0;
   long seed = -1;
   int max_iterations = -1;
+  int threads = 0;  ///< of the dispersion samples; 0: every core
   std::vector<std::string> set_overrides;
   bool quiet = false;
 };

@@ -133,10 +133,10 @@ void ClaimPolarCoordinates(const MonteCarloSpec& spec, PathOwners& owners, ReadC
   }
 }
 
-}  // namespace
-
-MonteCarloSpec ParseMonteCarlo(const std::string& text, const std::string& source_name,
-                               const std::vector<std::string>& base_overrides) {
+/// ParseMonteCarlo, or with `given_base` the inputs for that base problem (the file's own base
+/// is then not read).
+MonteCarloSpec Parse(const std::string& text, const std::string& source_name,
+                     const std::vector<std::string>& base_overrides, const ProblemSpec* given_base) {
   const InputDocument document = ParseInputDocument(text, source_name);
   if (document.syntax_issue) throw InputError(*document.syntax_issue);
   MonteCarloSpec spec;
@@ -159,8 +159,13 @@ MonteCarloSpec ParseMonteCarlo(const std::string& text, const std::string& sourc
   }
   std::vector<std::string> overrides = spec.base_set;  // the file's, then the command line's
   overrides.insert(overrides.end(), base_overrides.begin(), base_overrides.end());
-  const bool has_base = LoadStudyBase("montecarlo", scope.context().Scratch<const InputNode*>("base"),
-                                      overrides, &spec.base_source, &spec.base, scope);
+  bool has_base = given_base != nullptr;
+  if (given_base != nullptr) {
+    spec.base = *given_base;
+  } else {
+    has_base = LoadStudyBase("montecarlo", scope.context().Scratch<const InputNode*>("base"), overrides,
+                             &spec.base_source, &spec.base, scope);
+  }
   if (has_base) {
     PathOwners owners;
     CheckPolar(spec, context);
@@ -170,6 +175,17 @@ MonteCarloSpec ParseMonteCarlo(const std::string& text, const std::string& sourc
   }
   ThrowIfIssues(context);
   return spec;
+}
+
+}  // namespace
+
+MonteCarloSpec ParseMonteCarlo(const std::string& text, const std::string& source_name,
+                               const std::vector<std::string>& base_overrides) {
+  return Parse(text, source_name, base_overrides, nullptr);
+}
+
+MonteCarloSpec LoadDispersedInputs(const std::filesystem::path& file, const ProblemSpec& base) {
+  return Parse(ReadInputFile(file, "Monte Carlo file"), file.string(), {}, &base);
 }
 
 MonteCarloSpec LoadMonteCarlo(const std::filesystem::path& file,

@@ -8,11 +8,17 @@
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/dynamics/flight_condition.h"
+#include "optimization/design_terms.h"
 #include "sixdof/problem/problem_schema.h"
 #include "sixdof/problem/validate_problem.h"
 
 namespace sixdof {
 namespace {
+
+using detail::FailureMessage;
+using detail::MetricOf;
+using detail::StatisticOf;
+using detail::TermCount;
 
 constexpr std::size_t kCacheSize = 16;
 
@@ -24,27 +30,34 @@ ParameterSpace SpaceOf(const OptimizationSpec& spec) {
   return ParameterSpace(std::move(parameters));
 }
 
-EvaluationRequest RequestOf(const OptimizationSpec& spec) {
-  EvaluationRequest request;
-  for (const ObjectiveTermSpec& t : spec.objective) request.metrics.push_back(t.metric);
-  for (const ConstraintSpec& c : spec.constraints) request.metrics.push_back(c.metric);
-  return request;
+/// The metrics of the nominal terms (nominal) or of the statistical ones.
+std::vector<MetricSpec> MetricsOf(const OptimizationSpec& spec, bool nominal) {
+  std::vector<MetricSpec> metrics;
+  for (std::size_t k = 0; k < TermCount(spec); ++k) {
+    if (StatisticOf(spec, k).IsNominal() == nominal) metrics.push_back(MetricOf(spec, k));
+  }
+  return metrics;
 }
 
-/// The optimizer's wording of a failed point.
-std::string FailureMessage(PointStatus status, const std::string& message) {
-  switch (status) {
-    case PointStatus::kInvalidPoint: return "invalid design: " + message;
-    case PointStatus::kSimulationFailed: return "simulation " + message;
-    case PointStatus::kError: return "evaluation failed: " + message;
-    default: return message;
-  }
+EvaluationRequest RequestOf(const OptimizationSpec& spec) {
+  EvaluationRequest request;
+  request.metrics = MetricsOf(spec, true);
+  return request;
 }
 
 }  // namespace
 
 DesignProblem::DesignProblem(OptimizationSpec spec)
     : spec_(std::move(spec)), evaluator_(spec_.base, SpaceOf(spec_), RequestOf(spec_)) {
+  int nominal = 0, sampled = 0;
+  for (std::size_t k = 0; k < TermCount(spec_); ++k) slot_.push_back(StatisticOf(spec_, k).IsNominal() ? nominal++ : sampled++);
+  if (spec_.IsRobust()) {
+    const DispersionSpec& d = spec_.dispersion;
+    samples_ = std::make_unique<DispersedSamples>(spec_.base, d.inputs, d.seed.value_or(1), d.samples.value_or(64),
+                                                  spec_.variables, MetricsOf(spec_, false));
+    own_distributor_ = MakeLocalDistributor(1);
+    distributor_ = own_distributor_.get();
+  }
   std::vector<InputIssue> issues;
   const std::vector<double> x0 = InitialPoint();
   try {
@@ -128,8 +141,8 @@ double DesignProblem::MaxViolation(const Evaluation& e) const {
     const ConstraintSpec& c = spec_.constraints[j];
     const double g = e.constraints[j];
     if (!std::isfinite(g)) return std::numeric_limits<double>::infinity();
-    if (c.lower) worst = std::max(worst, (*c.lower - g) / c.scale);
-    if (c.upper) worst = std::max(worst, (g - *c.upper) / c.scale);
+    if (const auto lower = c.LowerBound()) worst = std::max(worst, (*lower - g) / c.scale);
+    if (const auto upper = c.UpperBound()) worst = std::max(worst, (g - *upper) / c.scale);
   }
   return worst;
 }
@@ -178,32 +191,16 @@ void DesignProblem::Assemble(Evaluation* e) const {
 }
 
 Evaluation DesignProblem::FromPoint(const std::vector<double>& x, const PointResult& point) {
-  Evaluation e;
-  if (!point.ok()) {
-    e.message = FailureMessage(point.status, point.message);
-    RecordFailure(x, e.message);
-    return e;
-  }
-  e.metrics = point.metrics;
-  Assemble(&e);
-  if (!point.has_gradient) return e;
-  const std::size_t n = x.size(), terms = spec_.objective.size();
-  e.objective_gradient.assign(n, 0.0);
-  for (std::size_t k = 0; k < terms; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      e.objective_gradient[i] += (spec_.maximize ? -1.0 : 1.0) * spec_.objective[k].weight * point.gradient[k][i];
-    }
-  }
-  e.constraint_gradients.assign(point.gradient.begin() + static_cast<long>(terms), point.gradient.end());
-  e.has_gradient = true;
-  return e;
+  return FromPoints(x, point, {});
 }
 
 Evaluation DesignProblem::ComputeDouble(const std::vector<double>& x) {
+  if (samples_) return EvaluateRobust(x, false);
   return FromPoint(x, evaluator_.Evaluate(x, false));
 }
 
 Evaluation DesignProblem::ComputeAd(const std::vector<double>& x) {
+  if (samples_) return EvaluateRobust(x, true);
   return FromPoint(x, evaluator_.Evaluate(x, true));
 }
 
@@ -211,8 +208,12 @@ std::vector<Evaluation> DesignProblem::Perturbed(const std::vector<double>& x, s
                                                  const std::vector<double>& offsets) {
   std::vector<std::vector<double>> points(offsets.size(), x);
   for (std::size_t k = 0; k < offsets.size(); ++k) points[k][i] += offsets[k];
-  const std::vector<PointResult> results = evaluator_.EvaluateBatch(points, false, *executor_);
   std::vector<Evaluation> evaluations;
+  if (samples_) {  // each point's samples run on the distributor
+    for (const std::vector<double>& p : points) evaluations.push_back(ComputeDouble(p));
+    return evaluations;
+  }
+  const std::vector<PointResult> results = evaluator_.EvaluateBatch(points, false, *executor_);
   for (std::size_t k = 0; k < offsets.size(); ++k) evaluations.push_back(FromPoint(points[k], results[k]));
   return evaluations;
 }

@@ -46,8 +46,9 @@ class DesignTnlp : public Ipopt::TNLP {
     }
     for (Ipopt::Index j = 0; j < m; ++j) {
       const ConstraintSpec& c = problem_.spec().constraints[static_cast<std::size_t>(j)];
-      g_l[j] = c.lower ? *c.lower / c.scale : -kIpoptInfinity;
-      g_u[j] = c.upper ? *c.upper / c.scale : kIpoptInfinity;
+      const std::optional<double> lower = c.LowerBound(), upper = c.UpperBound();
+      g_l[j] = lower ? *lower / c.scale : -kIpoptInfinity;
+      g_u[j] = upper ? *upper / c.scale : kIpoptInfinity;
     }
     return true;
   }

@@ -14,6 +14,7 @@
 #include "sixdof/input/input_file.h"
 #include "sixdof/input/nearest_name.h"
 #include "sixdof/input/schema_reader.h"
+#include "sixdof/montecarlo/load_montecarlo.h"
 #include "sixdof/optimization/optimization_schema.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/problem_schema.h"
@@ -65,6 +66,58 @@ void CheckBounds(const OptimizationSpec& spec, ReadContext& context) {
   }
 }
 
+/// [dispersion]: the Monte Carlo file's inputs for the base problem, the defaults written in;
+/// statistics need it, and a design variable may not be a polar pair's coordinate.
+void LoadDispersion(OptimizationSpec& spec, bool has_base, ReadScope& scope) {
+  DispersionSpec& d = spec.dispersion;
+  ReadContext& context = scope.context();
+  const auto term_issue = [&](const char* array, std::size_t i, const StatisticSpec& s) {
+    if (s.IsNominal() || d.enabled()) return;
+    ReadScope item = ItemScope(context, array, i);
+    item.Issue("statistic", "\"nominal\", or a [dispersion] table naming the Monte Carlo file whose samples "
+                            "the statistic is taken over");
+  };
+  for (std::size_t i = 0; i < spec.objective.size(); ++i) term_issue("objective", i, spec.objective[i].statistic);
+  for (std::size_t i = 0; i < spec.constraints.size(); ++i) term_issue("constraints", i, spec.constraints[i].statistic);
+  if (!d.enabled()) return;
+  d.line = scope.LineOf("dispersion");
+  d.samples = d.samples.value_or(64);
+  d.seed = d.seed.value_or(1);
+  d.validation_samples = d.validation_samples.value_or(2000);
+  d.validation_seed = d.validation_seed.value_or(*d.seed + 1);
+  if (*d.validation_samples > 0 && *d.validation_seed == *d.seed) {
+    scope.Issue("dispersion.validation_seed", "a seed other than dispersion.seed = " + std::to_string(*d.seed) +
+                                                  " (the validation samples must be independent)");
+  }
+  const std::uintmax_t max_samples = CurrentInputPolicy().max_samples;
+  for (const auto& [key, n] : {std::pair{"dispersion.samples", *d.samples},
+                               std::pair{"dispersion.validation_samples", *d.validation_samples}}) {
+    if (static_cast<std::uintmax_t>(n) > max_samples) {
+      scope.Issue(key, "at most " + std::to_string(max_samples) + " samples (--max-samples raises the limit)");
+    }
+  }
+  if (!has_base) return;
+  const ResolvedReference reference = ResolveInputReference(spec.source_file, *d.montecarlo);
+  if (reference.refused) {
+    scope.Issue("dispersion.montecarlo", *reference.refused);
+    return;
+  }
+  try {
+    d.inputs = LoadDispersedInputs(reference.path, spec.base);
+  } catch (const InputError& error) {
+    for (const InputIssue& issue : error.issues()) context.AddIssue(issue);
+    return;
+  }
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    for (const PolarPairSpec& p : d.inputs.polar) {
+      if (spec.variables[i].path != p.x_path && spec.variables[i].path != p.y_path) continue;
+      ReadScope item = ItemScope(context, "variables", i);
+      item.Issue("path", "a path that is not a coordinate of the Monte Carlo file's [[polar]] " + p.name +
+                             " (its samples write it)");
+    }
+  }
+}
+
 void ApplyAlgorithmFlag(const std::string& algorithm, OptimizationSpec& spec,
                         ReadContext& context) {
   if (algorithm.empty()) return;
@@ -107,6 +160,7 @@ OptimizationSpec ParseOptimization(const std::string& text, const std::string& s
     if (!v.path.empty()) CheckVariable(v, has_base ? &spec.base : nullptr, seen, item);
   }
   CheckBounds(spec, context);
+  LoadDispersion(spec, has_base, scope);
   ThrowIfIssues(context);
   SetAlgorithm(spec, spec.solver.algorithm);
   return spec;

@@ -188,12 +188,12 @@ std::vector<std::unique_ptr<ConstraintSide>> AddConstraints(const OptimizationSp
       opt->add_equality_constraint(Constraint, sides.back().get(), tol);
       continue;
     }
-    if (k.upper) {
-      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *k.upper, 1.0}));
+    if (const std::optional<double> upper = k.UpperBound()) {
+      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *upper, 1.0}));
       opt->add_inequality_constraint(Constraint, sides.back().get(), tol);
     }
-    if (k.lower) {
-      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *k.lower, -1.0}));
+    if (const std::optional<double> lower = k.LowerBound()) {
+      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *lower, -1.0}));
       opt->add_inequality_constraint(Constraint, sides.back().get(), tol);
     }
   }

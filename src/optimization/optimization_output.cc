@@ -29,6 +29,15 @@ void WriteMetricWindow(JsonWriter& j, const MetricSpec& m) {
   if (m.max_altitude_m) j.Number("max_altitude_m", *m.max_altitude_m);
 }
 
+/// A term's statistic and its parameters (those it uses).
+void WriteStatistic(JsonWriter& j, const StatisticSpec& s) {
+  j.String("statistic", ToString(s.reduce));
+  for (const auto& [key, value] : {std::pair{"level", s.level}, std::pair{"k", s.k}, std::pair{"statistic_width", s.width},
+                                   std::pair{"above", s.above}, std::pair{"probability", s.probability}}) {
+    if (value) j.Number(key, *value);
+  }
+}
+
 void WriteFlight(JsonWriter& j, std::string_view key, const FlightReport& r) {
   j.BeginObject(key);
   j.String("simulation_status", r.status);
@@ -139,6 +148,8 @@ void WriteObjective(const DesignProblem& problem, const OptimizationResult& resu
   for (std::size_t k = 0; k < spec.objective.size(); ++k) {
     j.BeginObject();
     WriteMetricWindow(j, spec.objective[k].metric);
+    WriteStatistic(j, spec.objective[k].statistic);
+    j.String("label", spec.objective[k].statistic.Label(spec.objective[k].metric.name));
     j.Number("weight", spec.objective[k].weight);
     NumberOrNull(j, "value", e.ok ? e.metrics[k] : NAN);
     NumberOrNull(j, "initial_value", e0.ok ? e0.metrics[k] : NAN);
@@ -162,16 +173,18 @@ void WriteConstraints(const DesignProblem& problem, const OptimizationResult& re
     j.BeginObject();
     WriteMetricWindow(j, k.metric);
     j.String("label", k.Label());
-    if (k.lower) j.Number("lower", *k.lower);
-    if (k.upper) j.Number("upper", *k.upper);
+    WriteStatistic(j, k.statistic);
+    const std::optional<double> lower = k.LowerBound(), upper = k.UpperBound();
+    if (lower) j.Number("lower", *lower);
+    if (upper) j.Number("upper", *upper);
     j.Number("scale", k.scale);
     const double g = e.ok ? e.constraints[c] : NAN;
     NumberOrNull(j, "value", g);
     NumberOrNull(j, "initial_value", e0.ok ? e0.constraints[c] : NAN);
     NumberOrNull(j, "exact_value", exact_optimum[spec.objective.size() + c]);
     NumberOrNull(j, "exact_initial_value", exact_initial[spec.objective.size() + c]);
-    const bool satisfied = std::isfinite(g) && (!k.lower || (*k.lower - g) / k.scale <= tol) &&
-                           (!k.upper || (g - *k.upper) / k.scale <= tol);
+    const bool satisfied = std::isfinite(g) && (!lower || (*lower - g) / k.scale <= tol) &&
+                           (!upper || (g - *upper) / k.scale <= tol);
     j.Bool("satisfied", satisfied);
     j.EndObject();
   }
@@ -199,7 +212,8 @@ void WriteStarts(const DesignProblem& problem, const OptimizationResult& result,
 std::string FormatOptimizationJson(const DesignProblem& problem, const OptimizationResult& result,
                                    const FlightReport& initial, const FlightReport& optimum,
                                    const std::vector<double>& exact_initial,
-                                   const std::vector<double>& exact_optimum) {
+                                   const std::vector<double>& exact_optimum,
+                                   const RobustValidation* validation) {
   const OptimizationSpec& spec = problem.spec();
   JsonWriter j;
   j.BeginObject();
@@ -228,6 +242,12 @@ std::string FormatOptimizationJson(const DesignProblem& problem, const Optimizat
   j.EndArray();
   WriteFlight(j, "initial_flight", initial);
   WriteFlight(j, "optimal_flight", optimum);
+  if (const DispersedSamples* samples = problem.samples()) {
+    j.BeginObject("dispersion").Integer("samples", static_cast<long long>(samples->size()))
+        .Integer("seed", static_cast<long long>(samples->seed()))
+        .Integer("sample_simulations", problem.sample_simulations()).EndObject();
+  }
+  if (validation != nullptr) WriteValidationJson(j, *validation);
   j.EndObject();
   return j.str();
 }

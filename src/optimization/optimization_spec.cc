@@ -14,17 +14,58 @@
 #include "sixdof/input/schema_writer.h"
 #include "sixdof/optimization/optimization_schema.h"
 #include "sixdof/problem/problem_schema.h"
+#include "optimization/statistic_schema.h"
 #include "study/metric_schema.h"
 
 namespace sixdof {
 
+const char* ToString(SampleReduce reduce) {
+  switch (reduce) {
+    case SampleReduce::kNominal: return "nominal";
+    case SampleReduce::kMean: return "mean";
+    case SampleReduce::kMeanStd: return "mean_std";
+    case SampleReduce::kQuantile: return "quantile";
+    case SampleReduce::kCvar: return "cvar";
+    case SampleReduce::kChance: return "chance";
+  }
+  return "?";
+}
+
+std::string StatisticSpec::Label(const std::string& metric) const {
+  const std::string percent = FormatNumber(100.0 * Alpha());
+  switch (reduce) {
+    case SampleReduce::kNominal: return metric;
+    case SampleReduce::kMean: return "mean(" + metric + ")";
+    case SampleReduce::kMeanStd: return "mean+" + FormatNumber(k.value_or(2.0)) + "std(" + metric + ")";
+    case SampleReduce::kQuantile: return "p" + percent + "(" + metric + ")";
+    case SampleReduce::kCvar:
+    case SampleReduce::kChance: return "cvar" + percent + "(" + metric + ")";
+  }
+  return metric;
+}
+
 std::string ConstraintSpec::Label() const {
-  if (IsEquality()) return metric.name + " = " + FormatNumber(*lower);
+  if (statistic.reduce == SampleReduce::kChance) {
+    return "P(" + metric.name + " > " + FormatNumber(statistic.above.value_or(0.0)) +
+           ") <= " + FormatNumber(statistic.probability.value_or(0.05));
+  }
+  const std::string name = statistic.Label(metric.name);
+  if (IsEquality()) return name + " = " + FormatNumber(*lower);
   std::string text;
   if (lower) text += FormatNumber(*lower) + " <= ";
-  text += metric.name;
+  text += name;
   if (upper) text += " <= " + FormatNumber(*upper);
   return text;
+}
+
+bool OptimizationSpec::IsRobust() const {
+  for (const ObjectiveTermSpec& t : objective) {
+    if (!t.statistic.IsNominal()) return true;
+  }
+  for (const ConstraintSpec& c : constraints) {
+    if (!c.statistic.IsNominal()) return true;
+  }
+  return false;
 }
 
 const char* BoundReached(const DesignVariableSpec& v, double x) {
@@ -71,6 +112,8 @@ namespace {
 using namespace std::string_view_literals;
 using metric_keys::FinishMetric;
 using metric_keys::MetricKeys;
+using statistic_keys::AddStatisticKeys;
+using statistic_keys::CheckStatistic;
 
 constexpr std::array kGradients = {std::pair{"ad"sv, GradientMethod::kAutomatic},
                                    std::pair{"central_difference"sv,
@@ -105,8 +148,15 @@ const Schema& ObjectiveSchema() {
   static const Schema schema = [] {
     std::vector<SchemaKey> keys = MetricKeys<T>();
     keys.push_back(Key<&T::weight>("weight", "", "the term is weight * metric").Check({NotNan()}));
-    return SchemaOf<T>("[[objective]] table", std::move(keys), {},
-                       [](void* item, ReadScope& scope) { FinishMetric(As<T>(item), scope); });
+    AddStatisticKeys<T>(keys);
+    return SchemaOf<T>("[[objective]] table", std::move(keys), {}, [](void* item, ReadScope& scope) {
+      T& term = As<T>(item);
+      FinishMetric(term, scope);
+      CheckStatistic(term.statistic, scope);
+      if (term.statistic.reduce == SampleReduce::kChance) {
+        scope.Issue("statistic", "nominal, mean, mean_std, quantile or cvar: chance is a constraint");
+      }
+    });
   }();
   return schema;
 }
@@ -120,7 +170,13 @@ std::string SetEquals(void* item, const InputValue& value) {
 void FinishConstraint(void* item, ReadScope& scope) {
   ConstraintSpec& c = As<ConstraintSpec>(item);
   FinishMetric(c, scope);
-  if (scope.Given("equals") && (scope.Given("lower") || scope.Given("upper"))) {
+  CheckStatistic(c.statistic, scope);
+  if (c.statistic.reduce == SampleReduce::kChance) {
+    if (!c.statistic.above) scope.Issue("above", "the limit of the chance constraint P(metric > above) <= probability");
+    for (const char* key : {"lower", "upper", "equals"}) {
+      if (scope.Given(key)) scope.Issue(key, "no bound: a chance constraint is P(metric > above) <= probability");
+    }
+  } else if (scope.Given("equals") && (scope.Given("lower") || scope.Given("upper"))) {
     scope.Issue("equals", "either equals or lower/upper, not both");
   } else if (!c.lower && !c.upper) {
     scope.Issue("upper", "at least one of lower, upper, equals");
@@ -142,6 +198,7 @@ const Schema& ConstraintSchema() {
                        .DefaultDoc("not set"));
     keys.push_back(Key<&C::scale>("scale", "", "the solver sees metric / scale (and the bounds)")
                        .Check({Finite(), Greater(0.0)}));
+    AddStatisticKeys<C>(keys);
     return SchemaOf<C>("[[constraints]] table", std::move(keys), {}, &FinishConstraint);
   }();
   return schema;
@@ -183,6 +240,7 @@ std::vector<std::string_view> AlgorithmNames() {
 std::vector<SchemaKey> OptimizationKeys() {
   using O = OptimizationSpec;
   using S = SolverSpec;
+  using D = DispersionSpec;
   return {
       Key<&O::name>("optimization.name", "", "name of the optimization (outputs)")
           .DefaultDoc("the file's folder name"),
@@ -219,6 +277,25 @@ std::vector<SchemaKey> OptimizationKeys() {
           .Check({AtLeast(1)}),
       Key<&O::solver, &S::seed>("solver.seed", "", "std::mt19937_64 seed of the draws")
           .Check({AtLeast(0)}),
+      Key<&O::dispersion, &D::montecarlo>(
+          "dispersion.montecarlo", "",
+          "robust design: a Monte Carlo file (its dispersed inputs; relative to this file)")
+          .DefaultDoc("none: no dispersion"),
+      Key<&O::dispersion, &D::samples>("dispersion.samples", "", "N samples of every design evaluation")
+          .Check({AtLeast(2)})
+          .DefaultDoc("64"),
+      Key<&O::dispersion, &D::seed>("dispersion.seed", "", "Philox seed of the N samples")
+          .Check({AtLeast(0)})
+          .DefaultDoc("1"),
+      Key<&O::dispersion, &D::validation_samples>(
+          "dispersion.validation_samples", "",
+          "M independent samples re-evaluating the optimum and the nominal optimum (0: none)")
+          .Check({AtLeast(0)})
+          .DefaultDoc("2000"),
+      Key<&O::dispersion, &D::validation_seed>("dispersion.validation_seed", "",
+                                               "seed of the M samples (not the N samples' seed)")
+          .Check({AtLeast(0)})
+          .DefaultDoc("seed + 1"),
   };
 }
 

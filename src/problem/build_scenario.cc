@@ -147,6 +147,7 @@ NolAero<T> BuildNolAero(const AeroSpec& a, ScalarSource<T>& get) {
   m.reference_area_m2 = get("aero.reference_area_m2", a.reference_area_m2);
   m.reference_length_m = get("aero.reference_length_m", a.reference_length_m);
   m.fin_cant_rad = get("aero.fin_cant_deg", a.fin_cant_deg) * T(units::kDegToRad);
+  m.cxdelta2 = get("aero.cxdelta2_per_rad2", a.cxdelta2_per_rad2);
   m.asymmetry_a_rad = get("aero.asymmetry_a_deg", a.asymmetry_a_deg) * T(units::kDegToRad);
   m.asymmetry_b_rad = get("aero.asymmetry_b_deg", a.asymmetry_b_deg) * T(units::kDegToRad);
   m.roll_symmetry = a.roll_symmetry_deg == 90    ? RollSymmetry::k90

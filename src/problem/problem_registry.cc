@@ -104,6 +104,9 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
                  "[aero.<coefficient>] sub-tables",
                  {"constant", "nol"}),
       SIXDOF_KEY(aero, fin_cant_deg, "deg", "nol: average fin cant delta (with C_ldelta per rad)"),
+      SIXDOF_KEY(aero, cxdelta2_per_rad2, "1/rad^2",
+                 "nol: C_X += cxdelta2 delta^2, the canted fins' induced drag (<= 0; an extension of "
+                 "the report's C_X, 0 there)"),
       SIXDOF_KEY(aero, asymmetry_a_deg, "deg",
                  "nol: configurational asymmetry delta_A, pitch plane of the rolling body"),
       SIXDOF_KEY(aero, asymmetry_b_deg, "deg", "nol: configurational asymmetry delta_B, yaw plane"),

@@ -94,7 +94,7 @@ AeroLoads<T> CalcNolLoads(const NolAero<T>& m, const AeroInput<T>& in, const Vec
   const bool asymmetric = !IsExactlyZero(m.asymmetry_a_rad) || !IsExactlyZero(m.asymmetry_b_rad);
   const T s_nr = asymmetric ? T(sin(in.roll_nonrolling_rad)) : T(0.0);
   const T c_nr = asymmetric ? T(cos(in.roll_nonrolling_rad)) : T(0.0);
-  const T coeff_x = cx + cxp * p_hat;
+  const T coeff_x = cx + cxp * p_hat + m.cxdelta2 * m.fin_cant_rad * m.fin_cant_rad;
   const T coeff_y = cy * c_theta + cz * s_theta;
   const T coeff_z = cz * c_theta - cy * s_theta;
   const T coeff_l = cl + cldelta * m.fin_cant_rad + clp * p_hat;

@@ -89,7 +89,7 @@ TEST(Interrupt, ARunWritesNothing) {
   const CommandResult r = RunAndSignal(
       "run problems/spin_stabilized/sierra_308.toml --set dynamics.body_axes=rolling --quiet --out " +
           out.string(),
-      "TERM", 0.5);
+      "TERM", 1.0);  // the handler is installed within ms; the run takes ~2 s (longer under load)
   EXPECT_EQ(r.exit_code, 143) << r.output;
   EXPECT_NE(r.output.find("nothing written"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "trajectory.csv"));

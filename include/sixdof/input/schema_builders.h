@@ -71,7 +71,7 @@ requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) struct Codec<I> {
   static void Set(I& m, const InputValue& v) { m = static_cast<I>(std::get<std::int64_t>(v)); }
 };
 template <class I>
-struct Codec<std::optional<I>> {
+requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) struct Codec<std::optional<I>> {
   static constexpr ValueKind kKind = ValueKind::kInteger;
   static constexpr bool kOptional = true;
   static InputValue Get(const std::optional<I>& v) {
@@ -80,6 +80,13 @@ struct Codec<std::optional<I>> {
   static void Set(std::optional<I>& m, const InputValue& v) {
     m = static_cast<I>(std::get<std::int64_t>(v));
   }
+};
+template <>
+struct Codec<std::optional<std::string>> {
+  static constexpr ValueKind kKind = ValueKind::kString;
+  static constexpr bool kOptional = true;
+  static InputValue Get(const std::optional<std::string>& v) { return v ? InputValue(*v) : InputValue(); }
+  static void Set(std::optional<std::string>& m, const InputValue& v) { m = std::get<std::string>(v); }
 };
 template <class T, ValueKind kValueKind>
 struct PlainCodec {

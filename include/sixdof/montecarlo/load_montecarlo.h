@@ -23,4 +23,10 @@ MonteCarloSpec LoadMonteCarlo(const std::filesystem::path& file,
 MonteCarloSpec ParseMonteCarlo(const std::string& text, const std::string& source_name,
                                const std::vector<std::string>& base_overrides = {});
 
+/// The dispersed inputs of a Monte Carlo file for another study's base problem (the robust
+/// design's [dispersion]): the file read as LoadMonteCarlo reads it, but its [[dispersed]],
+/// [[correlated]] and [[polar]] tables are checked against `base` (whose values are the
+/// nominals), which becomes the spec's base; the file's own base problem is not read.
+MonteCarloSpec LoadDispersedInputs(const std::filesystem::path& file, const ProblemSpec& base);
+
 }  // namespace sixdof

@@ -8,6 +8,14 @@
 // gives values and gradient), or central finite differences of Simulate<double> with
 // h_i = finite_difference_step * scale_i (one-sided where one side fails).
 //
+// Robust terms (optimization_spec.h StatisticSpec, with [dispersion]): the N dispersion samples
+// (optimization/dispersed_samples.h) are flown at x on the distributor, each with its AD
+// gradient, and every statistical term is its statistic (optimization/sample_statistics.h) of
+// the samples' values, with gradient sum_s w_s grad m_s summed in sample order. Nominal terms
+// come from the undispersed flight at x, as without dispersion. A smoothing width not given is
+// set at the first evaluation to 0.05 x the samples' standard deviation at the initial design
+// (written back into spec()). A failed sample fails the evaluation.
+//
 // Failures are statuses, never exceptions: a design the problem's validation rejects, a
 // simulation that does not complete (step underflow, step guard, non-finite state, leaving
 // the atmosphere model) or a metric that is not finite makes Evaluation::ok false with a
@@ -21,7 +29,9 @@
 #include <vector>
 
 #include "sixdof/core/error.h"
+#include "sixdof/optimization/dispersed_samples.h"
 #include "sixdof/optimization/optimization_spec.h"
+#include "sixdof/study/distributor.h"
 #include "sixdof/study/evaluator.h"
 
 namespace sixdof {
@@ -95,6 +105,13 @@ class DesignProblem {
   /// Where the finite-difference evaluations of one variable run (default: serially); the
   /// results are reduced in the same order whatever the executor.
   void set_executor(std::shared_ptr<const Executor> executor) { executor_ = std::move(executor); }
+  /// Where the dispersion samples of an evaluation run (default: this thread only). With MPI
+  /// every rank must evaluate the same points in the same order (each rank runs the solver).
+  void set_distributor(Distributor* distributor) { distributor_ = distributor; }
+  /// The dispersion samples (null without [dispersion]).
+  const DispersedSamples* samples() const { return samples_.get(); }
+  /// Simulations of the dispersion samples so far.
+  long sample_simulations() const { return sample_simulations_; }
   /// Called with a one-line message for every failed evaluation.
   void set_failure_log(std::function<void(const std::string&)> log) { failure_log_ = std::move(log); }
 
@@ -104,6 +121,13 @@ class DesignProblem {
   Evaluation ComputeAd(const std::vector<double>& x);
   /// The evaluation of a study point: metrics assembled, gradients combined, failures recorded.
   Evaluation FromPoint(const std::vector<double>& x, const PointResult& point);
+  /// The same with the dispersion samples' results (empty without statistical terms).
+  Evaluation FromPoints(const std::vector<double>& x, const PointResult& point,
+                        const std::vector<PointResult>& samples);
+  /// The nominal flight and the samples at x, combined.
+  Evaluation EvaluateRobust(const std::vector<double>& x, bool with_gradient);
+  /// The smoothing widths not given, from the samples at the initial design.
+  void ResolveWidths();
   void CheckTrimAngle(const std::vector<double>& x0, std::vector<InputIssue>* issues) const;
   /// x with x_i + each offset, evaluated (values only) as one batch on the executor.
   std::vector<Evaluation> Perturbed(const std::vector<double>& x, std::size_t i,
@@ -117,7 +141,15 @@ class DesignProblem {
   void RecordFailure(const std::vector<double>& x, const std::string& message);
 
   OptimizationSpec spec_;
-  Evaluator evaluator_;
+  Evaluator evaluator_;  ///< the nominal flight: the nominal terms' metrics
+  std::unique_ptr<DispersedSamples> samples_;  ///< the statistical terms' metrics
+  /// Per term (objective terms, then constraints): its metric's index in the nominal
+  /// evaluator's or the samples' request.
+  std::vector<int> slot_;
+  std::unique_ptr<Distributor> own_distributor_;
+  Distributor* distributor_ = nullptr;
+  bool widths_resolved_ = false;
+  long sample_simulations_ = 0;
   std::shared_ptr<const Executor> executor_ = std::make_shared<SerialExecutor>();
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   long failures_ = 0;

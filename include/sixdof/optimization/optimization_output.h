@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sixdof/optimization/optimize.h"
+#include "sixdof/optimization/robust_validation.h"
 #include "sixdof/simulation/scenario.h"
 #include "sixdof/simulation/simulation_result.h"
 
@@ -50,7 +51,8 @@ std::string FormatOptimizationCsv(const DesignProblem& problem, const Optimizati
 std::string FormatOptimizationJson(const DesignProblem& problem, const OptimizationResult& result,
                                    const FlightReport& initial, const FlightReport& optimum,
                                    const std::vector<double>& exact_initial,
-                                   const std::vector<double>& exact_optimum);
+                                   const std::vector<double>& exact_optimum,
+                                   const RobustValidation* validation = nullptr);
 
 /// total_aoa.svg: alpha_bar(t) of the initial design and of the optimum.
 std::string FormatAoaPlotSvg(const std::string& title, const FlightReport& initial,

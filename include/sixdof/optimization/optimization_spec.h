@@ -12,8 +12,9 @@
 #include <variant>
 #include <vector>
 
-#include "sixdof/study/metrics.h"
+#include "sixdof/montecarlo/montecarlo_spec.h"
 #include "sixdof/problem/problem_spec.h"
+#include "sixdof/study/metrics.h"
 
 namespace sixdof {
 
@@ -30,9 +31,46 @@ struct DesignVariableSpec {
   int line = 0;            ///< of the [[variables]] entry, for messages
 };
 
+/// How a term's metric is taken over the [dispersion] samples (optimization/sample_statistics.h):
+/// the nominal flight's value (no dispersion), or a statistic of the N samples' values.
+enum class SampleReduce {
+  kNominal,   ///< the base problem with the design written in, undispersed
+  kMean,      ///< (1/N) sum m_i
+  kMeanStd,   ///< mean + k s
+  kQuantile,  ///< the smooth alpha-quantile
+  kCvar,      ///< the smooth CVaR at alpha (mean of the worst 1 - alpha)
+  kChance,    ///< constraints: P(m > above) <= probability, as CVaR_(1 - probability) <= above
+};
+
+const char* ToString(SampleReduce reduce);
+
+/// A term's statistic over the dispersion samples.
+struct StatisticSpec {
+  SampleReduce reduce = SampleReduce::kNominal;
+  // Each parameter is set (by the reader, to its default when not given) only where the
+  // statistic uses it, so the resolved copy names just those.
+  std::optional<double> level;        ///< alpha of quantile and cvar (default 0.95)
+  std::optional<double> k;            ///< mean_std (default 2)
+  std::optional<double> width;        ///< eps of quantile, cvar, chance (metric units); default
+                                      ///< 0.05 x the samples' standard deviation at the initial design
+  std::optional<double> above;        ///< chance: the limit
+  std::optional<double> probability;  ///< chance: the largest allowed P(m > above) (default 0.05)
+  bool IsNominal() const { return reduce == SampleReduce::kNominal; }
+  bool Smoothed() const {
+    return reduce == SampleReduce::kQuantile || reduce == SampleReduce::kCvar || reduce == SampleReduce::kChance;
+  }
+  /// alpha of the smooth quantile/CVaR behind the statistic (chance: 1 - probability).
+  double Alpha() const {
+    return reduce == SampleReduce::kChance ? 1.0 - probability.value_or(0.05) : level.value_or(0.95);
+  }
+  /// "p95(peak_total_aoa_deg)", "cvar95(...)", "mean(...)", "mean+2std(...)", or the name.
+  std::string Label(const std::string& metric) const;
+};
+
 /// [[objective]]: one term of the weighted sum.
 struct ObjectiveTermSpec {
   MetricSpec metric;
+  StatisticSpec statistic;
   double weight = 1.0;
   bool smoothing_given = false;  ///< false: "softmax" for gradient solvers, else "none"
   int line = 0;
@@ -41,6 +79,7 @@ struct ObjectiveTermSpec {
 /// [[constraints]]: lower <= metric <= upper (equals: both).
 struct ConstraintSpec {
   MetricSpec metric;
+  StatisticSpec statistic;
   std::optional<double> lower;
   std::optional<double> upper;
   double scale = 1.0;  ///< the solver sees metric / scale (and its bounds likewise)
@@ -48,7 +87,13 @@ struct ConstraintSpec {
   int line = 0;
 
   bool IsEquality() const { return lower && upper && *lower == *upper; }
-  /// "range_m = 4000", "peak_total_aoa_deg <= 1", "100 <= steady_spin_radps <= 200".
+  /// The bounds the solver sees on the value (chance: upper = above).
+  std::optional<double> LowerBound() const { return statistic.reduce == SampleReduce::kChance ? std::nullopt : lower; }
+  std::optional<double> UpperBound() const {
+    return statistic.reduce == SampleReduce::kChance ? statistic.above : upper;
+  }
+  /// "range_m = 4000", "peak_total_aoa_deg <= 1", "100 <= steady_spin_radps <= 200",
+  /// "P(peak_total_aoa_deg > 1) <= 0.05".
   std::string Label() const;
 };
 
@@ -81,6 +126,25 @@ struct SolverSpec {
   int line = 0;
 };
 
+/// [dispersion]: the robust design's samples. The Monte Carlo file gives the dispersed inputs
+/// (its [[dispersed]], [[correlated]] and [[polar]] tables, checked against this file's base
+/// problem, whose values are their nominals); N samples drawn once (common random numbers:
+/// every design sees the same draws); an input on a design variable's path is a deviation
+/// added to the design (value = design + draw - nominal). After the solve, the optimum and the
+/// nominal optimum are re-evaluated on validation_samples independent samples.
+struct DispersionSpec {
+  std::optional<std::string> montecarlo;  ///< the Monte Carlo file, relative to this file; set:
+                                          ///< the table is given (the others then hold values)
+  std::optional<long> samples;            ///< N (default 64)
+  std::optional<std::uint64_t> seed;      ///< of the N samples (default 1)
+  std::optional<long> validation_samples;  ///< M (default 2000; 0: no validation)
+  std::optional<std::uint64_t> validation_seed;  ///< default seed + 1
+  MonteCarloSpec inputs;  ///< the Monte Carlo file as loaded (its base: this file's base problem)
+  int line = 0;
+
+  bool enabled() const { return montecarlo.has_value(); }
+};
+
 struct OptimizationSpec {
   std::string source_file;
   std::string name;         ///< [optimization] name; default: the folder name of the file
@@ -92,6 +156,10 @@ struct OptimizationSpec {
   std::vector<ObjectiveTermSpec> objective;
   std::vector<ConstraintSpec> constraints;
   SolverSpec solver;
+  DispersionSpec dispersion;
+
+  /// Whether any objective term or constraint is a statistic over the dispersion samples.
+  bool IsRobust() const;
 };
 
 /// "lower" or "upper" when x is within 1e-6 of the variable's scale of that bound (the solver

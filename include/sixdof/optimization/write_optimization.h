@@ -9,6 +9,7 @@
 
 #include "sixdof/core/output_set.h"
 #include "sixdof/optimization/optimization_output.h"
+#include "sixdof/optimization/robust_validation.h"
 
 namespace sixdof {
 
@@ -20,7 +21,10 @@ struct OptimizationReport {
   std::vector<double> exact_after;   ///< ... of the optimum
 };
 
+/// With a validation (robust design), also validation.csv, plots/validation.svg and
+/// optimization.json's "validation"; with [dispersion], dispersion.resolved.toml (the resolved
+/// optimization names it).
 OptimizationReport AddOptimizationFiles(const DesignProblem& problem, const OptimizationResult& result,
-                                        OutputSet* out);
+                                        OutputSet* out, const RobustValidation* validation = nullptr);
 
 }  // namespace sixdof

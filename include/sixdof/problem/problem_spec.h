@@ -97,6 +97,7 @@ struct AeroSpec {
   std::string model = "constant";
   // model = "nol"
   double fin_cant_deg = 0.0;       ///< delta (C_ldelta per rad)
+  double cxdelta2_per_rad2 = 0.0;  ///< C_X += C_X_delta2 delta^2: the canted fins' drag (extension)
   double asymmetry_a_deg = 0.0;    ///< delta_A, configurational asymmetry, pitch plane
   double asymmetry_b_deg = 0.0;    ///< delta_B, yaw plane (C_mdeltaA per rad)
   int roll_symmetry_deg = 360;     ///< 90, 180 or 360: period of the roll-dependent data (KY(11))

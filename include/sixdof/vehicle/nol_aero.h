@@ -84,6 +84,10 @@ struct NolAero {
   T reference_area_m2 = T(0.0);    ///< A
   T reference_length_m = T(0.0);   ///< d
   T fin_cant_rad = T(0.0);         ///< delta (per rad with C_ldelta per rad)
+  /// C_X += cxdelta2 delta^2: the axial force of the canted fins, each at incidence delta with
+  /// normal force N_f, tilted by delta (N_f sin delta ~ C_N_alpha,fin delta^2). Not in the report
+  /// (0 there): the drag cost of cant that a fin-cant design trades against the spin.
+  T cxdelta2 = T(0.0);
   T asymmetry_a_rad = T(0.0);      ///< delta_A, pitch plane of the rolling frame
   T asymmetry_b_rad = T(0.0);      ///< delta_B, yaw plane
   RollSymmetry roll_symmetry = RollSymmetry::k360;

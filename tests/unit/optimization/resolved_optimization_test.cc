@@ -90,7 +90,7 @@ TEST(InlineBase, IssuesKeepTheLinesOfTheFileAndNameTheKeysAsWritten) {
   text = Replace(text, "altitude_m = 1000.0", "altitude_m = \"high\"");
   EXPECT_EQ(Messages(text),
             "dir/opt.toml:10: base.aero.drag_coeficient = 0.1: expected one of: model, "
-            "fin_cant_deg, asymmetry_a_deg, asymmetry_b_deg, roll_symmetry_deg, "
+            "fin_cant_deg, cxdelta2_per_rad2, asymmetry_a_deg, asymmetry_b_deg, roll_symmetry_deg, "
             "force_free_above_m, reference_area_m2, reference_length_m, "
             "roll_reference_length_m, pitch_reference_length_m, yaw_reference_length_m, "
             "drag_coefficient, axial_force_coefficient, normal_force_slope_per_rad, "
@@ -129,7 +129,8 @@ TEST(OptimizationFile, UnknownKeysInArrayItemsAndSolverOptions) {
             "upper, equals\n"
             "dir/opt.toml:24: constraints[1].uper = 5.0: expected one of: metric, start_time_s, "
             "end_time_s, min_altitude_m, max_altitude_m, smoothing, smoothing_width, p, lower, "
-            "upper, equals, scale; did you mean constraints[1].upper?\n");
+            "upper, equals, scale, statistic, level, k, statistic_width, above, probability; did you "
+            "mean constraints[1].upper?\n");
   // A single [objective] table is an objective too.
   EXPECT_EQ(ParseOptimization(Replace(kInline, "[[objective]]", "[objective]"), "dir/opt.toml")
                 .objective.size(),
