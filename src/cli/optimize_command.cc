@@ -1,6 +1,7 @@
 #include "cli/optimize_command.h"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "cli/exit_codes.h"
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
+#include "sixdof/core/output_set.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
 #include "sixdof/optimization/optimize.h"
@@ -56,6 +58,16 @@ void ApplyOverrides(const OptimizeOptions& o, OptimizationSpec& spec) {
   if (o.multistart > 0) spec.solver.multistart = o.multistart;
   if (o.seed >= 0) spec.solver.seed = static_cast<std::uint64_t>(o.seed);
   if (o.max_iterations >= 0) spec.solver.max_iterations = o.max_iterations;
+  for (const auto& [flag, value, member] : {std::tuple{"--samples", o.samples, &DispersionSpec::samples},
+                                            std::tuple{"--validation-samples", o.validation_samples,
+                                                       &DispersionSpec::validation_samples}}) {
+    if (value < 0) continue;
+    if (!spec.dispersion.enabled()) {
+      throw InputError(InputIssue{spec.source_file, flag, 0, std::to_string(value),
+                                  "an optimization file with a [dispersion] table"});
+    }
+    spec.dispersion.*member = value;
+  }
   if (spec.solver.multistart > 1) {
     for (const DesignVariableSpec& v : spec.variables) {
       if (!std::isfinite(v.lower) || !std::isfinite(v.upper)) {
@@ -106,7 +118,7 @@ int CheckGradient(DesignProblem& problem, double step) {
 RobustValidation Validate(const DesignProblem& problem, const OptimizationResult& result,
                           Distributor& distributor, bool quiet) {
   std::vector<std::pair<std::string, std::vector<double>>> designs = {
-      {problem.spec().IsRobust() ? "robust" : "optimum", result.x}};
+      {problem.spec().IsRobust() ? "robust" : "optimum", problem.Design(result.x)}};
   if (problem.spec().IsRobust()) {
     DesignProblem nominal(NominalCounterpart(problem.spec()));
     const OptimizationResult r = Optimize(nominal, {});
@@ -116,7 +128,7 @@ RobustValidation Validate(const DesignProblem& problem, const OptimizationResult
       for (std::size_t i = 0; i < r.x.size(); ++i) std::cerr << (i > 0 ? ", " : "") << Fixed(r.x[i], 7);
       std::cerr << "]\n";
     }
-    designs.emplace_back("nominal", r.x);
+    designs.emplace_back("nominal", nominal.Design(r.x));
   }
   if (!quiet) {
     std::cerr << "optimize: validating on " << problem.spec().dispersion.validation_samples.value_or(0)
@@ -225,6 +237,11 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
   cmd->add_option("--seed", options.seed, "Seed of the multistart draws")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-iterations", options.max_iterations, "Iteration limit")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--samples", options.samples, "[dispersion] samples N (default: the file's)")
+      ->check(CLI::Range(2L, 1'000'000L));
+  cmd->add_option("--validation-samples", options.validation_samples,
+                  "[dispersion] validation_samples M, 0: no validation (default: the file's)")
+      ->check(CLI::Range(0L, 1'000'000'000L));
   cmd->add_option("--threads", options.threads,
                   "Threads flying a robust design's dispersion samples (default: every core; the "
                   "result is the same bit for bit)")
@@ -234,45 +251,96 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
   AddInputPolicyFlags(cmd, options.input);
 }
 
+namespace {
+
+/// The optimization file as the options say, and its problem; std::nullopt (after printing the
+/// error on the coordinator only) when the input is bad: every rank reads the same files and
+/// fails alike.
+std::optional<OptimizationSpec> LoadSpec(const OptimizeOptions& options, bool coordinator) {
+  try {
+    OptimizationSpec spec = LoadOptimization(options.file, options.set_overrides, options.algorithm);
+    ApplyOverrides(options, spec);
+    return spec;
+  } catch (const InputError& e) {
+    if (coordinator) throw;
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
 int RunOptimizeCommand(const OptimizeOptions& options) {
   ApplyInputPolicy(options.input);
   const auto clock_start = std::chrono::steady_clock::now();
-  OptimizationSpec spec = LoadOptimization(options.file, options.set_overrides, options.algorithm);
-  ApplyOverrides(options, spec);
-  DesignProblem problem(spec);
-  std::unique_ptr<Distributor> distributor;
-  if (spec.dispersion.enabled()) {
-    distributor = MakeLocalDistributor(options.threads > 0 ? options.threads : DefaultThreads());
-    problem.set_distributor(distributor.get());
+  // A robust design's samples run on the threads of every rank an MPI launcher started: each
+  // rank reads the files and runs the solver through the same evaluations (the samples' results
+  // are broadcast), the coordinator alone prints and writes.
+  const std::unique_ptr<Distributor> distributor =
+      MakeDistributor(options.threads > 0 ? options.threads : DefaultThreads());
+  const bool coordinator = distributor->is_coordinator();
+  if (distributor->ranks() > 1) {  // a stop at a safe point would differ between the ranks
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
   }
+  std::optional<OptimizationSpec> loaded = LoadSpec(options, coordinator);
+  if (!loaded) return kExitInputError;
+  const OptimizationSpec& spec = *loaded;
+  std::optional<DesignProblem> built;
+  try {
+    built.emplace(spec);
+  } catch (const InputError&) {
+    if (coordinator) throw;
+    return kExitInputError;
+  }
+  DesignProblem& problem = *built;
+  problem.set_distributor(distributor.get());
   if (options.check_gradient) {
+    if (!coordinator) return problem.CheckGradient(problem.InitialPoint(), options.fd_step).empty() ? 3 : 0;
     return CheckGradient(problem, options.fd_step);
   }
-  if (!options.quiet) {
-    problem.set_failure_log([](const std::string& m) { std::cerr << "optimize: " << m << "\n"; });
-  }
+  const bool quiet = options.quiet || !coordinator;
+  if (!quiet) problem.set_failure_log([](const std::string& m) { std::cerr << "optimize: " << m << "\n"; });
   const std::filesystem::path out = options.out_dir.empty() ? DefaultOut(options.file)
                                                             : std::filesystem::path(options.out_dir);
-  OutputSet files(out);
-  files.Lock();
-  OptimizeCallbacks callbacks;
-  if (!options.quiet) {
-    callbacks.on_iteration = [&](const IterationRecord& r) { std::cerr << ProgressLine(problem, r) << "\n"; };
+  std::optional<OutputSet> files;
+  int code = kExitOk;
+  if (coordinator) {
+    try {
+      files.emplace(out);
+      files->Lock();
+    } catch (const OutputFolderError& e) {
+      std::cerr << "sixdof: output folder: " << e.what() << "\n";
+      code = kExitInputError;
+    }
   }
+  if (distributor->BroadcastInt(code) != kExitOk) return kExitInputError;
+  OptimizeCallbacks callbacks;
+  if (!quiet) callbacks.on_iteration = [&](const IterationRecord& r) { std::cerr << ProgressLine(problem, r) << "\n"; };
   const OptimizationResult result = Optimize(problem, callbacks);
   std::optional<RobustValidation> validation;
   if (spec.dispersion.enabled() && spec.dispersion.validation_samples.value_or(0) > 0 &&
-      result.status != OptimizationStatus::kInterrupted && result.x.size() == spec.variables.size()) {
-    validation = Validate(problem, result, *distributor, options.quiet);
+      result.status != OptimizationStatus::kInterrupted && result.x.size() == static_cast<std::size_t>(problem.num_variables())) {
+    validation = Validate(problem, result, *distributor, quiet);
   }
-  const OptimizationReport report = AddOptimizationFiles(problem, result, &files, validation ? &*validation : nullptr);
-  files.Commit();
-  if (!options.quiet) {
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-    PrintSummary(problem, result, report, wall, out, validation ? &*validation : nullptr);
+  code = result.status == OptimizationStatus::kInterrupted ? ExitInterrupted()
+         : result.status == OptimizationStatus::kConverged ? kExitOk
+                                                            : kExitNumericalFailure;
+  if (!coordinator) return distributor->BroadcastInt(code);
+  std::exception_ptr failure;  // every rank waits for the coordinator's code, also on a failure
+  try {
+    const OptimizationReport report = AddOptimizationFiles(problem, result, &*files, validation ? &*validation : nullptr);
+    files->Commit();
+    if (!options.quiet) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+      PrintSummary(problem, result, report, wall, out, validation ? &*validation : nullptr);
+    }
+  } catch (...) {
+    failure = std::current_exception();
+    code = kExitFailure;
   }
-  if (result.status == OptimizationStatus::kInterrupted) return ExitInterrupted();
-  return result.status == OptimizationStatus::kConverged ? kExitOk : kExitNumericalFailure;
+  distributor->BroadcastInt(code);
+  if (failure) std::rethrow_exception(failure);
+  return code;
 }
 
 }  // namespace sixdof::cli

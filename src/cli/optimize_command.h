@@ -24,6 +24,8 @@ struct OptimizeOptions {
   long seed = -1;
   int max_iterations = -1;
   int threads = 0;  ///< of the dispersion samples; 0: every core
+  long samples = -1;             ///< --samples: [dispersion] samples
+  long validation_samples = -1;  ///< --validation-samples
   std::vector<std::string> set_overrides;
   bool quiet = false;
 };

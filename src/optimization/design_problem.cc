@@ -58,8 +58,9 @@ DesignProblem::DesignProblem(OptimizationSpec spec)
     own_distributor_ = MakeLocalDistributor(1);
     distributor_ = own_distributor_.get();
   }
+  BuildRows();
   std::vector<InputIssue> issues;
-  const std::vector<double> x0 = InitialPoint();
+  const std::vector<double> x0 = Design(InitialPoint());
   try {
     ValidateProblem(SpecAt(x0));
   } catch (const InputError& e) {
@@ -81,6 +82,31 @@ DesignProblem::DesignProblem(OptimizationSpec spec)
   }
   if (issues.empty()) CheckTrimAngle(x0, &issues);
   if (!issues.empty()) throw InputError(issues);
+}
+
+void DesignProblem::BuildRows() {
+  const int samples = samples_ ? static_cast<int>(samples_->size()) : 0;
+  for (std::size_t k = 0; k < spec_.objective.size(); ++k) {
+    const ObjectiveTermSpec& t = spec_.objective[k];
+    if (t.statistic.reduce != SampleReduce::kMax) continue;
+    const double sign = (spec_.maximize ? -1.0 : 1.0) * t.weight;
+    if (epigraph_term_ >= 0 || !(sign > 0.0)) {
+      throw InputError(InputIssue{spec_.source_file, "objective[" + std::to_string(k + 1) + "].statistic", t.line,
+                                  "\"max\"",
+                                  epigraph_term_ >= 0 ? "at most one max term in the objective"
+                                                      : "a max term that is minimized (weight > 0 with sense = "
+                                                        "\"minimize\"): its epigraph t >= every sample"});
+    }
+    epigraph_term_ = static_cast<int>(k);
+  }
+  for (std::size_t j = 0; j < spec_.constraints.size(); ++j) {
+    if (spec_.constraints[j].statistic.reduce != SampleReduce::kMax) {
+      rows_.push_back({static_cast<int>(j), -1});
+      continue;
+    }
+    for (int s = 0; s < samples; ++s) rows_.push_back({static_cast<int>(j), s});  // every m_s <= upper
+  }
+  for (int s = 0; s < samples && epigraph_term_ >= 0; ++s) rows_.push_back({-1, s});  // m_s - t <= 0
 }
 
 void DesignProblem::CheckTrimAngle(const std::vector<double>& x0, std::vector<InputIssue>* issues) const {
@@ -115,34 +141,67 @@ void DesignProblem::CheckTrimAngle(const std::vector<double>& x0, std::vector<In
 std::vector<double> DesignProblem::InitialPoint() const {
   std::vector<double> x;
   for (const DesignVariableSpec& v : spec_.variables) x.push_back(v.initial);
+  if (epigraph_term_ >= 0) x.push_back(0.0);  // t: the solver makes it feasible
   return x;
 }
 std::vector<double> DesignProblem::LowerBounds() const {
   std::vector<double> x;
   for (const DesignVariableSpec& v : spec_.variables) x.push_back(v.lower);
+  if (epigraph_term_ >= 0) x.push_back(-kNoBound);
   return x;
 }
 std::vector<double> DesignProblem::UpperBounds() const {
   std::vector<double> x;
   for (const DesignVariableSpec& v : spec_.variables) x.push_back(v.upper);
+  if (epigraph_term_ >= 0) x.push_back(kNoBound);
   return x;
 }
 std::vector<double> DesignProblem::Scales() const {
   std::vector<double> x;
   for (const DesignVariableSpec& v : spec_.variables) x.push_back(v.scale);
+  if (epigraph_term_ >= 0) x.push_back(1.0);
   return x;
 }
 
-ProblemSpec DesignProblem::SpecAt(const std::vector<double>& x) const { return evaluator_.SpecAt(x); }
+std::string DesignProblem::VariableName(std::size_t i) const {
+  return i < spec_.variables.size() ? spec_.variables[i].path
+                                    : "epigraph t of " + spec_.objective[static_cast<std::size_t>(epigraph_term_)].metric.name;
+}
+
+std::optional<double> DesignProblem::ConstraintLower(std::size_t j) const {
+  const Row& r = rows_[j];
+  return r.constraint >= 0 && r.sample < 0 ? spec_.constraints[static_cast<std::size_t>(r.constraint)].LowerBound()
+                                           : std::nullopt;
+}
+std::optional<double> DesignProblem::ConstraintUpper(std::size_t j) const {
+  const Row& r = rows_[j];
+  if (r.constraint < 0) return 0.0;  // m_s - t <= 0
+  return spec_.constraints[static_cast<std::size_t>(r.constraint)].UpperBound();
+}
+double DesignProblem::ConstraintScale(std::size_t j) const {
+  const Row& r = rows_[j];
+  return r.constraint >= 0 ? spec_.constraints[static_cast<std::size_t>(r.constraint)].scale : 1.0;
+}
+std::string DesignProblem::ConstraintLabel(std::size_t j) const {
+  const Row& r = rows_[j];
+  if (r.constraint < 0) return "sample " + std::to_string(r.sample) + ": m - t <= 0";
+  const std::string label = spec_.constraints[static_cast<std::size_t>(r.constraint)].Label();
+  return r.sample < 0 ? label : label + " (sample " + std::to_string(r.sample) + ")";
+}
+
+ProblemSpec DesignProblem::SpecAt(const std::vector<double>& x) const { return evaluator_.SpecAt(Design(x)); }
+
+std::vector<double> DesignProblem::Design(const std::vector<double>& x) const {
+  return std::vector<double>(x.begin(), x.begin() + static_cast<long>(std::min(x.size(), design_size())));
+}
 
 double DesignProblem::MaxViolation(const Evaluation& e) const {
   double worst = 0.0;
-  for (std::size_t j = 0; j < spec_.constraints.size(); ++j) {
-    const ConstraintSpec& c = spec_.constraints[j];
-    const double g = e.constraints[j];
+  for (std::size_t j = 0; j < rows_.size(); ++j) {
+    const double g = e.constraints[j], scale = ConstraintScale(j);
     if (!std::isfinite(g)) return std::numeric_limits<double>::infinity();
-    if (const auto lower = c.LowerBound()) worst = std::max(worst, (*lower - g) / c.scale);
-    if (const auto upper = c.UpperBound()) worst = std::max(worst, (g - *upper) / c.scale);
+    if (const auto lower = ConstraintLower(j)) worst = std::max(worst, (*lower - g) / scale);
+    if (const auto upper = ConstraintUpper(j)) worst = std::max(worst, (g - *upper) / scale);
   }
   return worst;
 }
@@ -173,12 +232,15 @@ Evaluation DesignProblem::Compute(const std::vector<double>& x, bool with_gradie
   return EvaluateWith(x, spec_.solver.gradient, spec_.solver.finite_difference_step);
 }
 
-void DesignProblem::Assemble(Evaluation* e) const {
+void DesignProblem::Assemble(const std::vector<double>& x, Evaluation* e) const {
   const std::size_t terms = spec_.objective.size();
   double f = 0.0;
-  for (std::size_t k = 0; k < terms; ++k) f += spec_.objective[k].weight * e->metrics[k];
+  for (std::size_t k = 0; k < terms; ++k) {
+    // The epigraph term is its variable t (>= every sample's value at a feasible point).
+    f += spec_.objective[k].weight * (static_cast<int>(k) == epigraph_term_ ? x[design_size()] : e->metrics[k]);
+  }
   e->objective = spec_.maximize ? -f : f;
-  e->constraints.assign(e->metrics.begin() + static_cast<long>(terms), e->metrics.end());
+  e->constraint_values.assign(e->metrics.begin() + static_cast<long>(terms), e->metrics.end());
   for (double m : e->metrics) {
     if (!std::isfinite(m)) {
       e->ok = false;
@@ -213,7 +275,7 @@ std::vector<Evaluation> DesignProblem::Perturbed(const std::vector<double>& x, s
     for (const std::vector<double>& p : points) evaluations.push_back(ComputeDouble(p));
     return evaluations;
   }
-  const std::vector<PointResult> results = evaluator_.EvaluateBatch(points, false, *executor_);
+  const std::vector<PointResult> results = evaluator_.EvaluateBatch(points, false, *executor_);  // no epigraph here
   for (std::size_t k = 0; k < offsets.size(); ++k) evaluations.push_back(FromPoint(points[k], results[k]));
   return evaluations;
 }
@@ -221,11 +283,12 @@ std::vector<Evaluation> DesignProblem::Perturbed(const std::vector<double>& x, s
 void DesignProblem::AddFiniteDifferences(const std::vector<double>& x, double step, Evaluation* e,
                                          bool fourth_order) {
   const std::size_t n = x.size();
-  const std::size_t m = spec_.constraints.size();
+  const std::size_t m = rows_.size();
+  const std::vector<double> scales = Scales();
   e->objective_gradient.assign(n, 0.0);
   e->constraint_gradients.assign(m, std::vector<double>(n, 0.0));
   for (std::size_t i = 0; i < n; ++i) {
-    const double h = step * spec_.variables[i].scale;
+    const double h = step * scales[i];
     const std::vector<Evaluation> near = Perturbed(x, i, {h, -h});
     const Evaluation& ep = near[0];
     const Evaluation& em = near[1];
@@ -250,7 +313,7 @@ void DesignProblem::AddFiniteDifferences(const std::vector<double>& x, double st
     const Evaluation* lo = em.ok ? &em : e;
     if (!ep.ok && !em.ok) {
       e->ok = false;
-      e->message = "finite differences: both sides failed for " + spec_.variables[i].path + ": " + ep.message;
+      e->message = "finite differences: both sides failed for " + VariableName(i) + ": " + ep.message;
       return;
     }
     const double span = (ep.ok ? h : 0.0) + (em.ok ? h : 0.0);
@@ -296,7 +359,7 @@ std::vector<GradientCheckRow> DesignProblem::CheckGradient(const std::vector<dou
   };
   const auto add = [&](const std::string& function, std::size_t i, double a, Picked f) {
     const double denominator = std::max(std::abs(a), std::abs(f.value));
-    rows.push_back({function, spec_.variables[i].path, a, f.value,
+    rows.push_back({function, VariableName(i), a, f.value,
                     denominator == 0.0 ? 0.0 : std::abs(a - f.value) / denominator, f.step, f.spread});
   };
   const double sign = spec_.maximize ? -1.0 : 1.0;  // report d(sum w m)/dx, the user's objective
@@ -304,9 +367,9 @@ std::vector<GradientCheckRow> DesignProblem::CheckGradient(const std::vector<dou
     add("objective", i, sign * ad.objective_gradient[i],
         pick([&](const Evaluation& e) { return sign * e.objective_gradient[i]; }));
   }
-  for (std::size_t j = 0; j < spec_.constraints.size(); ++j) {
+  for (std::size_t j = 0; j < rows_.size(); ++j) {
     for (std::size_t i = 0; i < x.size(); ++i) {
-      add(spec_.constraints[j].Label(), i, ad.constraint_gradients[j][i],
+      add(ConstraintLabel(j), i, ad.constraint_gradients[j][i],
           pick([&](const Evaluation& e) { return e.constraint_gradients[j][i]; }));
     }
   }

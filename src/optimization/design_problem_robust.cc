@@ -1,6 +1,7 @@
 // The robust terms of DesignProblem (design_problem.h): the dispersion samples' metrics reduced
 // to statistics (sample_statistics.h), their gradients summed in sample order.
 
+#include <algorithm>
 #include <cmath>
 
 #include "optimization/design_terms.h"
@@ -23,6 +24,18 @@ SampleStatistic Reduce(const StatisticSpec& s, std::span<const double> m) {
     case SampleReduce::kQuantile: return SmoothQuantile(m, s.Alpha(), *s.width);
     case SampleReduce::kCvar:
     case SampleReduce::kChance: return SmoothCvar(m, s.Alpha(), *s.width);
+    case SampleReduce::kMax: {  // reported; the solver sees the epigraph rows
+      SampleStatistic out{-HUGE_VAL, std::vector<double>(m.size(), 0.0)};
+      std::size_t largest = 0;
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        if (m[i] > out.value) {
+          out.value = m[i];
+          largest = i;
+        }
+      }
+      if (!m.empty()) out.weights[largest] = 1.0;
+      return out;
+    }
     case SampleReduce::kNominal: break;
   }
   return {NAN, {}};
@@ -40,16 +53,16 @@ Evaluation DesignProblem::FromPoints(const std::vector<double>& x, const PointRe
     RecordFailure(x, e.message);
     return e;
   }
-  const std::size_t n = x.size(), terms = TermCount(spec_);
+  const std::size_t n = design_size(), solver_n = x.size(), terms = TermCount(spec_);
   bool gradient = point.has_gradient || (point.metrics.empty() && !samples.empty());
   for (const PointResult& r : samples) gradient = gradient && r.has_gradient;
-  std::vector<std::vector<double>> term_gradient(terms, std::vector<double>(n, 0.0));
+  std::vector<std::vector<double>> term_gradient(terms, std::vector<double>(solver_n, 0.0));
   for (std::size_t k = 0; k < terms; ++k) {
     const StatisticSpec& statistic = StatisticOf(spec_, k);
     const auto slot = static_cast<std::size_t>(slot_[k]);
     if (statistic.IsNominal()) {
       e.metrics.push_back(point.metrics[slot]);
-      if (gradient) term_gradient[k] = point.gradient[slot];
+      if (gradient) std::copy(point.gradient[slot].begin(), point.gradient[slot].end(), term_gradient[k].begin());
       continue;
     }
     std::vector<double> values;
@@ -61,16 +74,46 @@ Evaluation DesignProblem::FromPoints(const std::vector<double>& x, const PointRe
       for (std::size_t i = 0; i < n; ++i) term_gradient[k][i] += reduced.weights[s] * samples[s].gradient[slot][i];
     }
   }
-  Assemble(&e);
-  if (!gradient || !e.ok) return e;
+  Assemble(x, &e);
+  if (!e.ok) return e;
+  // The solver's rows: a constraint's value, a max constraint's samples, the epigraph rows.
   const std::size_t objective_terms = spec_.objective.size();
-  e.objective_gradient.assign(n, 0.0);
+  const auto sample_row = [&](std::size_t s, std::size_t term, bool epigraph, std::vector<double>* g) {
+    const auto slot = static_cast<std::size_t>(slot_[term]);
+    if (gradient) {
+      g->assign(solver_n, 0.0);
+      std::copy(samples[s].gradient[slot].begin(), samples[s].gradient[slot].end(), g->begin());
+      if (epigraph) (*g)[n] = -1.0;
+    }
+    return samples[s].metrics[slot] - (epigraph ? x[n] : 0.0);
+  };
+  for (const Row& r : rows_) {
+    std::vector<double> g;
+    if (r.constraint >= 0 && r.sample < 0) {
+      const std::size_t term = objective_terms + static_cast<std::size_t>(r.constraint);
+      e.constraints.push_back(e.metrics[term]);
+      g = term_gradient[term];
+    } else if (r.constraint >= 0) {
+      e.constraints.push_back(sample_row(static_cast<std::size_t>(r.sample),
+                                         objective_terms + static_cast<std::size_t>(r.constraint), false, &g));
+    } else {
+      e.constraints.push_back(sample_row(static_cast<std::size_t>(r.sample), static_cast<std::size_t>(epigraph_term_),
+                                         true, &g));
+    }
+    if (gradient) e.constraint_gradients.push_back(std::move(g));
+  }
+  if (!gradient) return e;
+  e.objective_gradient.assign(solver_n, 0.0);
+  const double sign = spec_.maximize ? -1.0 : 1.0;
   for (std::size_t k = 0; k < objective_terms; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      e.objective_gradient[i] += (spec_.maximize ? -1.0 : 1.0) * spec_.objective[k].weight * term_gradient[k][i];
+    if (static_cast<int>(k) == epigraph_term_) {
+      e.objective_gradient[n] += sign * spec_.objective[k].weight;  // d(w t)/dt
+      continue;
+    }
+    for (std::size_t i = 0; i < solver_n; ++i) {
+      e.objective_gradient[i] += sign * spec_.objective[k].weight * term_gradient[k][i];
     }
   }
-  e.constraint_gradients.assign(term_gradient.begin() + static_cast<long>(objective_terms), term_gradient.end());
   e.has_gradient = true;
   return e;
 }
@@ -79,8 +122,9 @@ Evaluation DesignProblem::EvaluateRobust(const std::vector<double>& x, bool with
   if (!widths_resolved_) ResolveWidths();
   PointResult nominal;
   nominal.status = PointStatus::kOk;
-  if (!evaluator_.request().metrics.empty()) nominal = evaluator_.Evaluate(x, with_gradient);
-  const std::vector<PointResult> samples = samples_->EvaluateAll(x, with_gradient, *distributor_);
+  const std::vector<double> design = Design(x);
+  if (!evaluator_.request().metrics.empty()) nominal = evaluator_.Evaluate(design, with_gradient);
+  const std::vector<PointResult> samples = samples_->EvaluateAll(design, with_gradient, *distributor_);
   sample_simulations_ += static_cast<long>(samples.size());
   return FromPoints(x, nominal, samples);
 }
@@ -93,7 +137,7 @@ void DesignProblem::ResolveWidths() {
     needed = needed || (s.Smoothed() && !s.width);
   }
   if (!needed) return;
-  const std::vector<PointResult> samples = samples_->EvaluateAll(InitialPoint(), false, *distributor_);
+  const std::vector<PointResult> samples = samples_->EvaluateAll(Design(InitialPoint()), false, *distributor_);
   sample_simulations_ += static_cast<long>(samples.size());
   for (std::size_t k = 0; k < TermCount(spec_); ++k) {
     StatisticSpec& s = MutableStatisticOf(spec_, k);

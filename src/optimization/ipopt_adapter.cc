@@ -45,10 +45,11 @@ class DesignTnlp : public Ipopt::TNLP {
       x_u[i] = std::isfinite(upper[i]) ? upper[i] / scale_[i] : kIpoptInfinity;
     }
     for (Ipopt::Index j = 0; j < m; ++j) {
-      const ConstraintSpec& c = problem_.spec().constraints[static_cast<std::size_t>(j)];
-      const std::optional<double> lower = c.LowerBound(), upper = c.UpperBound();
-      g_l[j] = lower ? *lower / c.scale : -kIpoptInfinity;
-      g_u[j] = upper ? *upper / c.scale : kIpoptInfinity;
+      const auto row = static_cast<std::size_t>(j);
+      const std::optional<double> lower = problem_.ConstraintLower(row), upper = problem_.ConstraintUpper(row);
+      const double scale = problem_.ConstraintScale(row);
+      g_l[j] = lower ? *lower / scale : -kIpoptInfinity;
+      g_u[j] = upper ? *upper / scale : kIpoptInfinity;
     }
     return true;
   }
@@ -79,7 +80,7 @@ class DesignTnlp : public Ipopt::TNLP {
     const Evaluation e = problem_.Evaluate(X(n, z), false);
     if (!e.ok) return false;
     for (Ipopt::Index j = 0; j < m; ++j) {
-      g[j] = e.constraints[j] / problem_.spec().constraints[static_cast<std::size_t>(j)].scale;
+      g[j] = e.constraints[j] / problem_.ConstraintScale(static_cast<std::size_t>(j));
     }
     return true;
   }
@@ -98,7 +99,7 @@ class DesignTnlp : public Ipopt::TNLP {
     const Evaluation e = problem_.Evaluate(X(n, z), true);
     if (!e.ok) return false;
     for (Ipopt::Index j = 0, k = 0; j < m; ++j) {
-      const double gs = problem_.spec().constraints[static_cast<std::size_t>(j)].scale;
+      const double gs = problem_.ConstraintScale(static_cast<std::size_t>(j));
       for (Ipopt::Index i = 0; i < n; ++i, ++k) values[k] = e.constraint_gradients[j][i] * scale_[i] / gs;
     }
     return true;

@@ -110,7 +110,7 @@ double Constraint(unsigned n, const double* z, double* grad, void* data) {
     if (grad != nullptr) std::fill(grad, grad + n, 0.0);
     return kFailurePenalty;
   }
-  const double gs = c.problem->spec().constraints[s.index].scale;
+  const double gs = c.problem->ConstraintScale(s.index);
   if (grad != nullptr) {
     for (unsigned i = 0; i < n; ++i) grad[i] = s.sign * e.constraint_gradients[s.index][i] * c.scale[i] / gs;
   }
@@ -177,22 +177,22 @@ void SetBoundsAndTolerances(const DesignProblem& problem, const std::vector<doub
 }
 
 /// One NLopt constraint per side of every constraint (an equality as one).
-std::vector<std::unique_ptr<ConstraintSide>> AddConstraints(const OptimizationSpec& spec, Context* c,
+std::vector<std::unique_ptr<ConstraintSide>> AddConstraints(const DesignProblem& problem, Context* c,
                                                             nlopt::opt* opt) {
   std::vector<std::unique_ptr<ConstraintSide>> sides;
-  const double tol = spec.solver.constraint_tolerance;
-  for (std::size_t j = 0; j < spec.constraints.size(); ++j) {
-    const ConstraintSpec& k = spec.constraints[j];
-    if (k.IsEquality()) {
-      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *k.lower, 1.0}));
+  const double tol = problem.spec().solver.constraint_tolerance;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(problem.num_constraints()); ++j) {
+    const std::optional<double> lower = problem.ConstraintLower(j), upper = problem.ConstraintUpper(j);
+    if (lower && upper && *lower == *upper) {
+      sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *lower, 1.0}));
       opt->add_equality_constraint(Constraint, sides.back().get(), tol);
       continue;
     }
-    if (const std::optional<double> upper = k.UpperBound()) {
+    if (upper) {
       sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *upper, 1.0}));
       opt->add_inequality_constraint(Constraint, sides.back().get(), tol);
     }
-    if (const std::optional<double> lower = k.LowerBound()) {
+    if (lower) {
       sides.push_back(std::make_unique<ConstraintSide>(ConstraintSide{c, j, *lower, -1.0}));
       opt->add_inequality_constraint(Constraint, sides.back().get(), tol);
     }
@@ -218,7 +218,7 @@ StartResult RunNlopt(DesignProblem& problem, const std::string& algorithm,
 
   bool has_equality = false;
   for (const ConstraintSpec& k : spec.constraints) has_equality = has_equality || k.IsEquality();
-  const bool constrained = !spec.constraints.empty();
+  const bool constrained = problem.num_constraints() > 0;
   const bool wrap = constrained && (!TakesInequalities(algorithm) || (has_equality && !TakesEqualities(algorithm)));
   const nlopt::algorithm inner_algorithm = AlgorithmOf(algorithm);
   nlopt::opt inner(inner_algorithm, static_cast<unsigned>(n));
@@ -235,7 +235,7 @@ StartResult RunNlopt(DesignProblem& problem, const std::string& algorithm,
   opt.set_maxeval(static_cast<int>(budget));
   if (wrap) inner.set_maxeval(static_cast<int>(budget));
   opt.set_min_objective(Objective, &c);
-  std::vector<std::unique_ptr<ConstraintSide>> sides = AddConstraints(spec, &c, &opt);
+  std::vector<std::unique_ptr<ConstraintSide>> sides = AddConstraints(problem, &c, &opt);
   nlopt::srand(spec.solver.seed);  // ISRES and the random parts of DIRECT: deterministic
   for (const SolverOption& o : spec.solver.options) SetOption(wrap ? inner : opt, o, spec.source_file);
   if (wrap) opt.set_local_optimizer(inner);

@@ -105,7 +105,7 @@ std::string FormatOptimizationCsv(const DesignProblem& problem, const Optimizati
   std::string text = "start,iteration,objective";
   for (const ConstraintSpec& c : spec.constraints) text += "," + c.metric.name;
   text += ",max_violation";
-  for (const DesignVariableSpec& v : spec.variables) text += "," + v.path;
+  for (int i = 0; i < problem.num_variables(); ++i) text += "," + problem.VariableName(static_cast<std::size_t>(i));
   text += ",gradient_norm,simulations\n";
   for (const IterationRecord& r : result.history) {
     text += std::to_string(r.start) + "," + std::to_string(r.iteration) + "," + CsvNumber(r.objective);
@@ -178,9 +178,9 @@ void WriteConstraints(const DesignProblem& problem, const OptimizationResult& re
     if (lower) j.Number("lower", *lower);
     if (upper) j.Number("upper", *upper);
     j.Number("scale", k.scale);
-    const double g = e.ok ? e.constraints[c] : NAN;
+    const double g = e.ok ? e.constraint_values[c] : NAN;
     NumberOrNull(j, "value", g);
-    NumberOrNull(j, "initial_value", e0.ok ? e0.constraints[c] : NAN);
+    NumberOrNull(j, "initial_value", e0.ok ? e0.constraint_values[c] : NAN);
     NumberOrNull(j, "exact_value", exact_optimum[spec.objective.size() + c]);
     NumberOrNull(j, "exact_initial_value", exact_initial[spec.objective.size() + c]);
     const bool satisfied = std::isfinite(g) && (!lower || (*lower - g) / k.scale <= tol) &&

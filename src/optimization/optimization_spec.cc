@@ -27,6 +27,7 @@ const char* ToString(SampleReduce reduce) {
     case SampleReduce::kQuantile: return "quantile";
     case SampleReduce::kCvar: return "cvar";
     case SampleReduce::kChance: return "chance";
+    case SampleReduce::kMax: return "max";
   }
   return "?";
 }
@@ -40,6 +41,7 @@ std::string StatisticSpec::Label(const std::string& metric) const {
     case SampleReduce::kQuantile: return "p" + percent + "(" + metric + ")";
     case SampleReduce::kCvar:
     case SampleReduce::kChance: return "cvar" + percent + "(" + metric + ")";
+    case SampleReduce::kMax: return "max(" + metric + ")";
   }
   return metric;
 }
@@ -176,6 +178,9 @@ void FinishConstraint(void* item, ReadScope& scope) {
     for (const char* key : {"lower", "upper", "equals"}) {
       if (scope.Given(key)) scope.Issue(key, "no bound: a chance constraint is P(metric > above) <= probability");
     }
+  } else if (c.statistic.reduce == SampleReduce::kMax && (scope.Given("lower") || scope.Given("equals"))) {
+    scope.Issue(scope.Given("lower") ? "lower" : "equals",
+                "only upper: the largest sample is bounded above (max m_i <= upper, i.e. every m_i <= upper)");
   } else if (scope.Given("equals") && (scope.Given("lower") || scope.Given("upper"))) {
     scope.Issue("equals", "either equals or lower/upper, not both");
   } else if (!c.lower && !c.upper) {

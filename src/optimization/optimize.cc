@@ -93,7 +93,7 @@ IterationRecord MakeRecord(const DesignProblem& problem, const Evaluation& e,
   r.start = start;
   r.iteration = iteration;
   r.objective = problem.UserObjective(e);
-  r.constraints = e.constraints;
+  r.constraints = e.constraint_values;
   r.max_violation = problem.MaxViolation(e);
   r.x = x;
   r.simulations = problem.simulations();
@@ -114,11 +114,11 @@ IterationRecord MakeRecord(const DesignProblem& problem, const Evaluation& e,
 std::vector<std::vector<double>> MultistartPoints(const DesignProblem& problem, int count,
                                                   std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  const auto lower = problem.LowerBounds(), upper = problem.UpperBounds();
+  const auto lower = problem.LowerBounds(), upper = problem.UpperBounds(), initial = problem.InitialPoint();
   std::vector<std::vector<double>> points;
   for (int k = 1; k < count; ++k) {
-    std::vector<double> x(lower.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<double> x = initial;  // an epigraph variable (unbounded) keeps its initial value
+    for (std::size_t i = 0; i < problem.design_size(); ++i) {
       const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
       x[i] = lower[i] + u * (upper[i] - lower[i]);
     }

@@ -21,7 +21,8 @@ using namespace std::string_view_literals;
 constexpr std::array kReduces = {
     std::pair{"nominal"sv, SampleReduce::kNominal}, std::pair{"mean"sv, SampleReduce::kMean},
     std::pair{"mean_std"sv, SampleReduce::kMeanStd}, std::pair{"quantile"sv, SampleReduce::kQuantile},
-    std::pair{"cvar"sv, SampleReduce::kCvar},       std::pair{"chance"sv, SampleReduce::kChance}};
+    std::pair{"cvar"sv, SampleReduce::kCvar},       std::pair{"chance"sv, SampleReduce::kChance},
+    std::pair{"max"sv, SampleReduce::kMax}};
 
 /// The keys of a term's statistic over the [dispersion] samples.
 template <class Item>
@@ -31,7 +32,7 @@ void AddStatisticKeys(std::vector<SchemaKey>& keys) {
       "statistic",
       "over the [dispersion] samples: nominal (the undispersed flight), mean, mean_std (mean + k "
       "std), quantile or cvar at level (smooth), chance (constraints: P(metric > above) <= "
-      "probability)"));
+      "probability), max (the largest sample, in epigraph form)"));
   keys.push_back(Key<&Item::statistic, &S::level>("level", "", "quantile, cvar: alpha")
                      .Check({Greater(0.0), Less(1.0)})
                      .DefaultDoc("0.95"));

@@ -77,5 +77,51 @@ TEST(OptimizeCliTest, BadFileExitsTwoWithLineKeyAndExpectation) {
   EXPECT_NE(alg.output.find("--algorithm"), std::string::npos);
 }
 
+TEST(OptimizeCliTest, ARobustDesignWritesItsValidationAndItsResolvedCopyRunsAgain) {
+  // problems/optimize/finner_robust shortened: 0.3 s of flight, 8 samples, 40 validation samples.
+  const auto out = FreshTempDir("optimize_robust");
+  const std::string flags = " --samples 8 --validation-samples 40 --threads 2 --set termination.time_s=0.3";
+  const CommandResult r = RunSixdof("optimize problems/optimize/finner_robust/optimize.toml" + flags + " --out " +
+                                    out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("objective term cvar95(peak_total_aoa_deg): "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("validation on 40 independent samples"), std::string::npos) << r.output;
+  for (const char* f : {"validation.csv", "plots/validation.svg", "dispersion.resolved.toml",
+                        "optimization.resolved.toml"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  const std::string json = ReadFile(out / "optimization.json");
+  EXPECT_NE(json.find("\"statistic\": \"cvar\""), std::string::npos);
+  EXPECT_NE(json.find("\"validation\": {"), std::string::npos);
+  EXPECT_NE(json.find("\"design\": \"nominal\""), std::string::npos);
+  EXPECT_EQ(CsvTable::Read(out / "validation.csv").rows(), 80u) << "2 designs x 40 samples";
+  // The resolved copy is self-contained (the dispersion beside it) and gives the same optimum.
+  const auto again = FreshTempDir("optimize_robust_again");
+  const CommandResult rerun =
+      RunSixdof("optimize " + (out / "optimization.resolved.toml").string() + " --quiet --out " + again.string());
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_EQ(ReadFile(again / "optimization.csv"), ReadFile(out / "optimization.csv"));
+  EXPECT_EQ(ReadFile(again / "validation.csv"), ReadFile(out / "validation.csv"));
+}
+
+TEST(OptimizeCliTest, ABadDispersionExitsTwoNamingTheMonteCarloFile) {
+  const auto dir = FreshTempDir("optimize_robust_bad");
+  for (const char* f : {"optimize.toml", "problem.toml", "montecarlo.toml"}) {
+    std::filesystem::copy_file(SourceDir() / "problems/optimize/finner_robust" / f, dir / f);
+  }
+  std::string mc = ReadFile(dir / "montecarlo.toml");
+  mc.replace(mc.find("sigma = 5.0"), 11, "sigma = -5.0");
+  std::ofstream(dir / "montecarlo.toml") << mc;
+  const CommandResult r = RunSixdof("optimize " + (dir / "optimize.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("montecarlo.toml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dispersed[4].sigma = -5.0"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  const CommandResult flag = RunSixdof(std::string("optimize ") + kProblemA + " --samples 8");
+  EXPECT_EQ(flag.exit_code, 2) << flag.output;
+  EXPECT_NE(flag.output.find("--samples = 8: expected an optimization file with a [dispersion] table"),
+            std::string::npos) << flag.output;
+}
+
 }  // namespace
 }  // namespace sixdof::testing

@@ -1,4 +1,4 @@
-# The MPI distributor and `sixdof montecarlo` under mpirun (ctest -L mpi), when built with MPI.
+# The MPI distributor, `sixdof montecarlo` and a robust `sixdof optimize` under mpirun (ctest -L mpi), when built with MPI.
 # OpenMPI's mpirun needs --allow-run-as-root in CI (root) and --oversubscribe for 2 ranks on a
 # machine with fewer free slots.
 if(SIXDOF_WITH_MPI)
@@ -14,4 +14,9 @@ if(SIXDOF_WITH_MPI)
             ${MPIEXEC_EXECUTABLE}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(mpi.montecarlo_same_bytes PROPERTIES LABELS "cli;mpi" TIMEOUT 600)
+  add_test(NAME mpi.robust_optimum_same_bytes
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/robust_mpi_check.sh $<TARGET_FILE:sixdof_cli>
+            ${MPIEXEC_EXECUTABLE}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi.robust_optimum_same_bytes PROPERTIES LABELS "cli;mpi" TIMEOUT 600)
 endif()

@@ -25,6 +25,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,10 @@ struct Evaluation {
   std::string message;  ///< why not ok
   double objective = 0.0;  ///< the minimized function: sum w_k m_k, negated when maximizing
   std::vector<double> metrics;      ///< objective terms' metric values, then constraints'
-  std::vector<double> constraints;  ///< constraint metric values (problem units, unscaled)
+  std::vector<double> constraints;  ///< the solver's constraint rows (problem units, unscaled):
+                                    ///< one per constraint, a max constraint one per sample,
+                                    ///< then the epigraph rows m_s - t
+  std::vector<double> constraint_values;  ///< per [[constraints]] entry: its metric or statistic
   bool has_gradient = false;
   std::vector<double> objective_gradient;                 ///< d objective / d x_i
   std::vector<std::vector<double>> constraint_gradients;  ///< [j][i] = d g_j / d x_i
@@ -67,8 +71,20 @@ class DesignProblem {
   explicit DesignProblem(OptimizationSpec spec);
 
   const OptimizationSpec& spec() const { return spec_; }
-  int num_variables() const { return static_cast<int>(spec_.variables.size()); }
-  int num_constraints() const { return static_cast<int>(spec_.constraints.size()); }
+  /// The solver's variables: the design variables, then (with a max objective term) its
+  /// epigraph variable t; and its constraint rows (see Evaluation::constraints).
+  int num_variables() const { return static_cast<int>(spec_.variables.size()) + (epigraph_term_ >= 0 ? 1 : 0); }
+  int num_constraints() const { return static_cast<int>(rows_.size()); }
+  std::size_t design_size() const { return spec_.variables.size(); }
+  /// The design part of a solver point.
+  std::vector<double> Design(const std::vector<double>& x) const;
+  /// A solver variable's name: the path, or "epigraph t of <metric>".
+  std::string VariableName(std::size_t i) const;
+  /// Row j's bounds (problem units), scale and label.
+  std::optional<double> ConstraintLower(std::size_t j) const;
+  std::optional<double> ConstraintUpper(std::size_t j) const;
+  double ConstraintScale(std::size_t j) const;
+  std::string ConstraintLabel(std::size_t j) const;
   std::vector<double> InitialPoint() const;
   std::vector<double> LowerBounds() const;
   std::vector<double> UpperBounds() const;
@@ -137,7 +153,10 @@ class DesignProblem {
   void AddFiniteDifferences(const std::vector<double>& x, double step, Evaluation* e,
                             bool fourth_order = false);
   /// Fills objective and constraints from the metric values.
-  void Assemble(Evaluation* e) const;
+  void Assemble(const std::vector<double>& x, Evaluation* e) const;
+  /// The solver's constraint rows and the epigraph term (InputError for a max term that is
+  /// maximized, or a second one).
+  void BuildRows();
   void RecordFailure(const std::vector<double>& x, const std::string& message);
 
   OptimizationSpec spec_;
@@ -149,6 +168,14 @@ class DesignProblem {
   std::unique_ptr<Distributor> own_distributor_;
   Distributor* distributor_ = nullptr;
   bool widths_resolved_ = false;
+  /// A solver constraint row: constraint j (whole, or sample s of a max constraint), or
+  /// (constraint -1) the epigraph row of sample s.
+  struct Row {
+    int constraint = -1;
+    int sample = -1;
+  };
+  std::vector<Row> rows_;
+  int epigraph_term_ = -1;  ///< the objective term whose max is the epigraph variable
   long sample_simulations_ = 0;
   std::shared_ptr<const Executor> executor_ = std::make_shared<SerialExecutor>();
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;

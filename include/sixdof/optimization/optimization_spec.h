@@ -40,6 +40,8 @@ enum class SampleReduce {
   kQuantile,  ///< the smooth alpha-quantile
   kCvar,      ///< the smooth CVaR at alpha (mean of the worst 1 - alpha)
   kChance,    ///< constraints: P(m > above) <= probability, as CVaR_(1 - probability) <= above
+  kMax,       ///< the largest m_i, in epigraph form: an objective term is a variable t with
+              ///< m_i <= t for every sample, a constraint max m_i <= upper is m_i <= upper
 };
 
 const char* ToString(SampleReduce reduce);

@@ -12,6 +12,7 @@
 #include "sixdof/montecarlo/sample_design.h"
 #include "sixdof/optimization/design_problem.h"
 #include "sixdof/optimization/load_optimization.h"
+#include "sixdof/optimization/optimize.h"
 #include "sixdof/optimization/robust_validation.h"
 #include "sixdof/problem/problem_schema.h"
 #include "support/reference.h"
@@ -68,6 +69,34 @@ TEST(RobustDesign, EveryStatisticsAdGradientMatchesCentralDifferences) {
                                         << x[1] << "]: AD " << r.ad << " FD " << r.fd;
     }
   }
+}
+
+TEST(RobustDesign, AMaxTermIsAnEpigraphVariableAndAMaxConstraintOneRowPerSample) {
+  OptimizationSpec spec = SmallRobustSpec();
+  spec.objective.resize(1);
+  spec.objective[0].statistic = StatisticSpec{};
+  spec.objective[0].statistic.reduce = SampleReduce::kMax;
+  spec.constraints.resize(1);  // the nominal spin band
+  ConstraintSpec worst;
+  worst.metric = *ParseMetricName("peak_total_aoa_deg", nullptr);
+  worst.statistic.reduce = SampleReduce::kMax;
+  worst.upper = 1.5;
+  spec.constraints.push_back(worst);
+  DesignProblem problem(spec);
+  ASSERT_EQ(problem.num_variables(), 3) << "cant, launch spin, t";
+  ASSERT_EQ(problem.num_constraints(), 1 + 8 + 8) << "the band, 8 sample rows <= 1.5, 8 epigraph rows";
+  // The rows' and t's derivatives by AD against differences at a design with t above the max.
+  for (const GradientCheckRow& r : problem.CheckGradient({1.2, 60.0, 1.0})) {
+    if (std::abs(r.ad) < 1e-10 && std::abs(r.fd) < 1e-10) continue;
+    EXPECT_LT(r.relative_error, 1e-6) << r.function << " / " << r.variable;
+  }
+  const OptimizationResult result = Optimize(problem, {});
+  ASSERT_EQ(result.status, OptimizationStatus::kConverged) << result.message;
+  // At the optimum t is the largest sample's peak (the epigraph is tight) and every row holds.
+  const Evaluation& e = result.optimum;
+  EXPECT_NEAR(result.x[2], e.metrics[0], 1e-5) << "t = max over the samples";
+  EXPECT_LE(problem.MaxViolation(e), 10.0 * spec.solver.constraint_tolerance);
+  EXPECT_NEAR(problem.UserObjective(e), result.x[2], 1e-12);
 }
 
 TEST(RobustDesign, ADispersedDesignVariableIsADeviationAddedToTheDesign) {
