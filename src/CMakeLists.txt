@@ -17,7 +17,17 @@ file(GLOB_RECURSE SIXDOF_LIBRARY_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/identification/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/*.cc)
 
-add_library(sixdof ${SIXDOF_LIBRARY_SOURCES})
+# The build's `git describe` (core/provenance.h GitDescription): written at configure time and
+# refreshed by every build, rewritten only when it changed (src/git_describe.cmake).
+set(SIXDOF_GIT_DESCRIPTION_CC ${CMAKE_CURRENT_BINARY_DIR}/git_description.cc)
+set(SIXDOF_GIT_DESCRIBE_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SIXDOF_GIT_DESCRIPTION_CC}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/git_describe.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${SIXDOF_GIT_DESCRIBE_ARGS})
+add_custom_target(sixdof_git_description COMMAND ${CMAKE_COMMAND} ${SIXDOF_GIT_DESCRIBE_ARGS}
+                  BYPRODUCTS ${SIXDOF_GIT_DESCRIPTION_CC} VERBATIM)
+
+add_library(sixdof ${SIXDOF_LIBRARY_SOURCES} ${SIXDOF_GIT_DESCRIPTION_CC})
+add_dependencies(sixdof sixdof_git_description)
 add_library(sixdof::sixdof ALIAS sixdof)
 # Public headers: include/sixdof/ (installed); private ones: src/ (never installed, and never
 # included by a public header).

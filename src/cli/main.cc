@@ -19,16 +19,18 @@
 #include "cli/run_command.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/interrupt.h"
+#include "sixdof/core/provenance.h"
 #include "sixdof/problem/problem_schema.h"
 #include "sixdof/core/output_set.h"
 
 int main(int argc, char** argv) {
   using namespace sixdof::cli;
   sixdof::InstallInterruptHandlers();  // first: a signal during start-up is a stop request too
+  sixdof::SetCommandLine(argc, argv);  // the results' provenance
   CLI::App app{"sixdof: six-degree-of-freedom trajectories of unpowered rigid bodies near a "
                "rotating Earth (after NOLTR 64-225), with design optimization, aerodynamic "
                "identification and dispersion analysis."};
-  app.set_version_flag("--version", std::string("sixdof ") + SIXDOF_VERSION);
+  app.set_version_flag("--version", std::string("sixdof ") + SIXDOF_VERSION + " (git " + sixdof::GitDescription() + ")");
   app.require_subcommand(1);
 
   RunCommandOptions run_options;

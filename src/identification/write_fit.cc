@@ -2,6 +2,7 @@
 
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
+#include "sixdof/core/provenance.h"
 #include "sixdof/identification/fit_schema.h"
 #include "sixdof/problem/write_problem.h"
 #include "sixdof/problem/write_results.h"
@@ -76,6 +77,7 @@ std::string FormatFitJson(const FitSpec& spec, const FitSummary& s) {
   JsonWriter j;
   j.BeginObject();
   j.BeginObject("program").String("name", "sixdof").String("version", SIXDOF_VERSION).EndObject();
+  WriteProvenance(j);
   j.String("fit", spec.name);
   j.String("fit_file", spec.source_file);
   j.String("solver", ToString(spec.options.solver));

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "sixdof/core/error.h"
+#include "sixdof/core/provenance.h"
 
 namespace sixdof {
 namespace {
@@ -77,6 +78,7 @@ std::string ReadInputFile(const fs::path& file, std::string_view what) {
     throw InputError(InputIssue{file.string(), "", 0, "", "a " + name + " of at most " +
                                                               std::to_string(limit) + " bytes"});
   }
+  RecordInputFile(file.lexically_normal().string(), text);  // the results' provenance
   return text;
 }
 

@@ -1,5 +1,6 @@
 #include "montecarlo/montecarlo_report.h"
 
+#include "sixdof/core/provenance.h"
 #include <cmath>
 
 #include "sixdof/core/format_number.h"
@@ -105,7 +106,10 @@ std::string FormatStatisticsJson(const MonteCarloStudy& study, const StudyStatis
                                  const LinearCovariance* linear, bool only) {
   const MonteCarloSpec& spec = study.spec();
   JsonWriter j;
-  j.BeginObject().String("study", spec.name).String("generator", "philox4x32-10");
+  j.BeginObject();
+  j.BeginObject("program").String("name", "sixdof").String("version", SIXDOF_VERSION).EndObject();
+  WriteProvenance(j);
+  j.String("study", spec.name).String("generator", "philox4x32-10");
   j.Integer("seed", static_cast<long long>(spec.seed));
   j.Integer("samples", static_cast<long long>(s.ok_indices.size() + s.failed));
   j.Bool("only", only).Number("confidence", spec.confidence);

@@ -4,6 +4,7 @@
 
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
+#include "sixdof/core/provenance.h"
 #include "optimization/svg_plot.h"
 
 namespace sixdof {
@@ -218,6 +219,7 @@ std::string FormatOptimizationJson(const DesignProblem& problem, const Optimizat
   JsonWriter j;
   j.BeginObject();
   j.BeginObject("program").String("name", "sixdof").String("version", SIXDOF_VERSION).EndObject();
+  WriteProvenance(j);
   j.String("optimization", spec.name);
   j.String("base_problem", spec.base_source);
   j.String("solver", result.solver);

@@ -8,6 +8,7 @@
 #include "sixdof/analysis/resonance_report.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
+#include "sixdof/core/provenance.h"
 #include "sixdof/simulation/flight_summary.h"
 #include "sixdof/simulation/output_row.h"
 
@@ -73,6 +74,7 @@ std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& s
   JsonWriter j;
   j.BeginObject();
   j.BeginObject("program").String("name", "sixdof").String("version", SIXDOF_VERSION).EndObject();
+  WriteProvenance(j);
   j.String("problem", spec.problem.name);
   j.String("status", ToString(result.status));
   j.String("termination_reason", ToString(result.reason));

@@ -99,8 +99,7 @@ TEST(FitCli, GpsCoastConvergesAndReportsProgressOnStderr) {
   // Deterministic: a second run writes the same bytes but for the wall time.
   const fs::path again = FreshTempDir("cli_fit_coast_again");
   ASSERT_EQ(RunSixdof("fit problems/fit/gps_coast/fit.toml --quiet --out " + again.string()).exit_code, 0);
-  const std::regex wall("\"wall_time_s\": [^\n]*");
-  EXPECT_EQ(std::regex_replace(ReadFile(again / "fit.json"), wall, ""), std::regex_replace(json, wall, ""));
+  EXPECT_EQ(WithoutRunLines(ReadFile(again / "fit.json")), WithoutRunLines(json));
   EXPECT_EQ(ReadFile(again / "residuals.csv"), ReadFile(out / "residuals.csv"));
   EXPECT_EQ(ReadFile(again / "flights/coast/fitted.toml"), ReadFile(out / "flights/coast/fitted.toml"));
   // sixdof plot finds fit.json and draws measured vs fitted and the residuals per flight.

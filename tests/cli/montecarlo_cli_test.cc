@@ -41,8 +41,10 @@ TEST(MonteCarloCliTest, WritesEveryFileWithTheSameBytesOnOneAndTwoThreads) {
   ASSERT_EQ(b.exit_code, 0) << b.output;
   for (const std::string& f : kFiles) {
     ASSERT_TRUE(fs::exists(one / f)) << f;
-    // The resolved copies differ in block = 3 alone.
-    if (f != "montecarlo.resolved.toml") EXPECT_TRUE(ReadFile(one / f) == ReadFile(two / f)) << f;
+    // The resolved copies differ in block = 3 alone, statistics.json in its command line alone.
+    if (f != "montecarlo.resolved.toml") {
+      EXPECT_TRUE(WithoutRunLines(ReadFile(one / f)) == WithoutRunLines(ReadFile(two / f))) << f;
+    }
   }
   EXPECT_FALSE(fs::exists(one / ".sixdof-journal")) << "a complete run removes its journal";
   const std::vector<std::string> rows = Lines(ReadFile(one / "samples.csv"));
@@ -88,7 +90,9 @@ TEST(MonteCarloCliTest, ResumeAfterAKillGivesTheFilesOfAnUninterruptedRun) {
   ASSERT_FALSE(fs::exists(cut / "samples.csv")) << "killed before the end";
   const CommandResult resumed = RunSixdof(study + "--resume --out " + cut.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  for (const std::string& f : kFiles) EXPECT_TRUE(ReadFile(cut / f) == ReadFile(full / f)) << f;
+  for (const std::string& f : kFiles) {  // but for the command line (--resume, --out)
+    EXPECT_TRUE(WithoutRunLines(ReadFile(cut / f)) == WithoutRunLines(ReadFile(full / f))) << f;
+  }
   EXPECT_FALSE(fs::exists(journal));
   // Another study's journal is not resumed.
   ASSERT_EQ(RunSixdof(study + "--out " + cut.string() + " & pid=$!; while [ ! -s " +

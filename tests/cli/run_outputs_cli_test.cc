@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "sixdof/core/sha256.h"
 #include "support/csv_table.h"
+#include "support/reference.h"
 #include "support/run_command.h"
 
 namespace sixdof::testing {
@@ -25,13 +27,6 @@ double JsonNumber(const std::string& json, const std::string& key, const std::st
   EXPECT_NE(at, std::string::npos) << key << " after " << after;
   if (at == std::string::npos) return NAN;
   return std::stod(json.substr(json.find(':', at) + 1));
-}
-
-/// A summary.json without its "wall_time_s" line (the one field that differs between runs).
-std::string WithoutWallTime(std::string json) {
-  const std::size_t at = json.find("\"wall_time_s\"");
-  if (at != std::string::npos) json.erase(at, json.find('\n', at) - at);
-  return json;
 }
 
 /// Index of the largest value (the first of equals).
@@ -116,8 +111,7 @@ TEST(RunOutputsCliTest, ColumnsSelectsTheColumnsInTheOrderGivenAfterTime) {
   ASSERT_EQ(b.rows(), a.rows());
   for (const std::string& c : b.header()) EXPECT_EQ(b.Column(c), a.Column(c)) << c;
   // summary.json does not depend on the selection (but for the wall time).
-  EXPECT_EQ(WithoutWallTime(ReadFile(some / "summary.json")),
-            WithoutWallTime(ReadFile(full / "summary.json")));
+  EXPECT_EQ(WithoutRunLines(ReadFile(some / "summary.json")), WithoutRunLines(ReadFile(full / "summary.json")));
 }
 
 TEST(RunOutputsCliTest, AnUnknownOrRepeatedColumnIsBadInput) {
@@ -137,6 +131,21 @@ TEST(RunOutputsCliTest, AnUnknownOrRepeatedColumnIsBadInput) {
   EXPECT_EQ(twice.exit_code, 2) << twice.output;
   EXPECT_NE(twice.output.find("each column once"), std::string::npos) << twice.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
+TEST(RunOutputsCliTest, SummaryJsonHasTheProvenanceOfTheRun) {
+  const auto out = FreshTempDir("run_outputs_provenance");
+  ASSERT_EQ(RunSixdof(std::string("run ") + kDemo + " --quiet --out " + out.string()).exit_code, 0);
+  const std::string json = ReadFile(out / "summary.json");
+  EXPECT_NE(json.find("\"provenance\": {"), std::string::npos) << json.substr(0, 600);
+  EXPECT_NE(json.find("\"git\": \""), std::string::npos);
+  EXPECT_NE(json.find("\"command_line\": \"" + CliPath().string() + " run " + kDemo + " --quiet --out"), std::string::npos)
+      << json.substr(0, 800);
+  // The problem file with its SHA-256, computed here independently of the writer's record.
+  EXPECT_NE(json.find("\"path\": \"" + std::string(kDemo) + "\""), std::string::npos);
+  EXPECT_NE(json.find("\"sha256\": \"" + Sha256Hex(ReadFile(SourceDir() / kDemo)) + "\""), std::string::npos);
+  const CommandResult version = RunSixdof("--version");
+  EXPECT_NE(version.output.find(" (git "), std::string::npos) << version.output;
 }
 
 }  // namespace

@@ -23,7 +23,9 @@ run mpi2 2 "$mpirun" --allow-run-as-root --oversubscribe -np 2
 status=0
 for dir in threads mpi1 mpi2; do
   for f in samples.csv statistics.json summary.csv running_mean.csv ellipses.csv point.csv montecarlo.resolved.toml; do
-    if ! cmp -s "$out/serial/$f" "$out/$dir/$f"; then
+    # The provenance's command line names the run (--threads, --out): not compared.
+    if ! cmp -s "$out/serial/$f" "$out/$dir/$f" &&
+      ! { [ "${f##*.}" = json ] && [ "$(grep -v '"command_line"' "$out/serial/$f")" = "$(grep -v '"command_line"' "$out/$dir/$f")" ]; }; then
       echo "$dir: $f differs from the serial run"
       status=1
     fi

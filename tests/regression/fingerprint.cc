@@ -7,7 +7,8 @@
 // count, and the text of the lines a later comparison reads: every line of a small text file,
 // and for a large one lines 1-3, every 397th and the last (397 is prime, so the sample does not
 // alias with output periods). Lines holding "wall_time_s" are left out of hash and sample (the
-// one field that differs between identical runs). Images and gnuplot scripts are recorded by
+// one field that differs between identical runs), and so is the "provenance" object of a JSON
+// result (the command line names this run's folders; the git description, the build). Images and gnuplot scripts are recorded by
 // presence only: their bytes depend on the gnuplot build and on the plot scripts' wording.
 //
 // `compare` checks every recorded file: identical when the hashes agree; otherwise the line
@@ -56,7 +57,16 @@ Content Read(const fs::path& file) {
   c.bytes = text.size();
   c.hash = 1469598103934665603ULL;
   std::istringstream lines(text);
+  std::string provenance_end;  // while inside the "provenance" object: its closing line's start
   for (std::string line; std::getline(lines, line);) {
+    if (!provenance_end.empty()) {  // the command line (paths of this run) and the build's git
+      if (line.rfind(provenance_end, 0) == 0) provenance_end.clear();
+      continue;
+    }
+    if (const std::size_t at = line.find("\"provenance\": {"); at != std::string::npos) {
+      provenance_end = line.substr(0, at) + "}";
+      continue;
+    }
     if (line.find("\"wall_time_s\"") != std::string::npos ||
         line.find("\"version\":") != std::string::npos) {
       continue;

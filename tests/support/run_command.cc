@@ -44,4 +44,19 @@ std::string ReadFile(const std::filesystem::path& path) {
   return s.str();
 }
 
+std::string WithoutRunLines(const std::string& json) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < json.size()) {
+    std::size_t end = json.find('\n', start);
+    end = end == std::string::npos ? json.size() : end + 1;
+    const std::string_view line(json.data() + start, end - start);
+    if (line.find("\"wall_time_s\"") == std::string_view::npos && line.find("\"command_line\"") == std::string_view::npos) {
+      out.append(line);
+    }
+    start = end;
+  }
+  return out;
+}
+
 }  // namespace sixdof::testing

@@ -24,4 +24,8 @@ std::filesystem::path FreshTempDir(const std::string& tag);
 /// Whole file as a string ("" if missing).
 std::string ReadFile(const std::filesystem::path& path);
 
+/// A JSON result without the lines that name the run rather than its inputs: "wall_time_s" and
+/// the provenance's "command_line" (two runs into different folders differ only there).
+std::string WithoutRunLines(const std::string& json);
+
 }  // namespace sixdof::testing

@@ -85,10 +85,13 @@ TEST(RobustDesign, AMaxTermIsAnEpigraphVariableAndAMaxConstraintOneRowPerSample)
   DesignProblem problem(spec);
   ASSERT_EQ(problem.num_variables(), 3) << "cant, launch spin, t";
   ASSERT_EQ(problem.num_constraints(), 1 + 8 + 8) << "the band, 8 sample rows <= 1.5, 8 epigraph rows";
-  // The rows' and t's derivatives by AD against differences at a design with t above the max.
-  for (const GradientCheckRow& r : problem.CheckGradient({1.2, 60.0, 1.0})) {
-    if (std::abs(r.ad) < 1e-10 && std::abs(r.fd) < 1e-10) continue;
-    EXPECT_LT(r.relative_error, 1e-6) << r.function << " / " << r.variable;
+  // The rows' and t's derivatives by AD against differences at three designs.
+  for (const std::vector<double>& x : {std::vector<double>{0.9, 20.0, 2.0}, std::vector<double>{1.2, 60.0, 1.0},
+                                       std::vector<double>{1.6, 95.0, 0.5}}) {
+    for (const GradientCheckRow& r : problem.CheckGradient(x)) {
+      if (std::abs(r.ad) < 1e-10 && std::abs(r.fd) < 1e-10) continue;
+      EXPECT_LT(r.relative_error, 1e-6) << r.function << " / " << r.variable << " at cant " << x[0];
+    }
   }
   const OptimizationResult result = Optimize(problem, {});
   ASSERT_EQ(result.status, OptimizationStatus::kConverged) << result.message;
