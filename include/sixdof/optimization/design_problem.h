@@ -16,6 +16,12 @@
 // set at the first evaluation to 0.05 x the samples' standard deviation at the initial design
 // (written back into spec()). A failed sample fails the evaluation.
 //
+// The solver's view: the design variables, then, with a `max` objective term, its epigraph
+// variable t (objective w t, one row m_s - t <= 0 per sample); a `max` constraint is one row
+// m_s <= upper per sample; every other constraint one row. num_variables(), the bounds, scales,
+// ConstraintLower/Upper/Scale and Evaluation::constraints are in that view; Evaluation::metrics
+// and constraint_values are the user's terms (a max term's value is the largest sample).
+//
 // Failures are statuses, never exceptions: a design the problem's validation rejects, a
 // simulation that does not complete (step underflow, step guard, non-finite state, leaving
 // the atmosphere model) or a metric that is not finite makes Evaluation::ok false with a
