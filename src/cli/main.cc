@@ -23,6 +23,27 @@
 #include "sixdof/problem/problem_schema.h"
 #include "sixdof/core/output_set.h"
 
+namespace {
+
+/// Whether argv[position] names no subcommand of `app` (which has some): then the message, with
+/// the nearest name, is printed.
+bool UnknownSubcommand(const CLI::App& app, int argc, char** argv, int position, const std::string& who) {
+  std::vector<std::string_view> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (names.empty() || argc <= position || argv[position][0] == '-' ||
+      std::find(names.begin(), names.end(), std::string_view(argv[position])) != names.end()) {
+    return false;
+  }
+  std::string known;
+  for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
+  std::cerr << who << ": unknown subcommand '" << argv[position] << "': expected one of " << known;
+  if (const auto near = sixdof::NearestName(argv[position], names)) std::cerr << "; did you mean " << *near << "?";
+  std::cerr << "\n(" << who << " --help lists them)\n";
+  return true;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace sixdof::cli;
   sixdof::InstallInterruptHandlers();  // first: a signal during start-up is a stop request too
@@ -51,17 +72,13 @@ int main(int argc, char** argv) {
   SetUpExportCommand(app, export_options);
 
   // An unknown subcommand is named, with the nearest one (CLI11 would say "A subcommand is
-  // required" for `sixdof simulate`).
-  std::vector<std::string_view> names;
-  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
-  if (argc >= 2 && argv[1][0] != '-' &&
-      std::find(names.begin(), names.end(), std::string_view(argv[1])) == names.end()) {
-    std::string known;
-    for (std::string_view n : names) known += (known.empty() ? "" : ", ") + std::string(n);
-    std::cerr << "sixdof: unknown subcommand '" << argv[1] << "': expected one of " << known;
-    if (const auto near = sixdof::NearestName(argv[1], names)) std::cerr << "; did you mean " << *near << "?";
-    std::cerr << "\n(sixdof --help lists them)\n";
-    return kExitInputError;
+  // required" for `sixdof simulate` or `sixdof export kmz`).
+  if (UnknownSubcommand(app, argc, argv, 1, "sixdof")) return kExitInputError;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (argc >= 2 && sub->get_name() == argv[1] &&
+        UnknownSubcommand(*sub, argc, argv, 2, std::string("sixdof ") + argv[1])) {
+      return kExitInputError;
+    }
   }
   try {
     app.parse(argc, argv);

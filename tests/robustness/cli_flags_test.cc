@@ -46,6 +46,8 @@ TEST(CliFlags, AnEmptyOutIsAnErrorNotTheDefaultFolder) {
 TEST(CliFlags, AnUnknownSubcommandIsNamedWithASuggestion) {
   ExpectRefused("simulate problems/demo/finner_coast.toml", "unknown subcommand 'simulate': expected one of run");
   ExpectRefused("optmize x.toml", "did you mean optimize?");
+  // A subcommand's own subcommands too (CLI11 said "A subcommand is required").
+  ExpectRefused("export kmz results/x", "sixdof export: unknown subcommand 'kmz': expected one of kml; did you mean kml?");
 }
 
 TEST(CliFlags, ASampleSpacingBelowTheTimeResolutionIsRefused) {
