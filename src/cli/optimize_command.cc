@@ -295,7 +295,9 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   DesignProblem& problem = *built;
   problem.set_distributor(distributor.get());
   if (options.check_gradient) {
-    if (!coordinator) return problem.CheckGradient(problem.InitialPoint(), options.fd_step).empty() ? 3 : 0;
+    if (!coordinator) {  // the same evaluations as the coordinator's, which prints
+      return problem.CheckGradient(problem.InitialPoint(), options.fd_step).empty() ? kExitNumericalFailure : kExitOk;
+    }
     return CheckGradient(problem, options.fd_step);
   }
   const bool quiet = options.quiet || !coordinator;

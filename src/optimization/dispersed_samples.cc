@@ -1,10 +1,10 @@
 #include "sixdof/optimization/dispersed_samples.h"
 
-#include <cstring>
 #include <optional>
 #include <stdexcept>
 
 #include "sixdof/problem/problem_schema.h"
+#include "study/byte_stream.h"
 
 namespace sixdof {
 namespace {
@@ -15,38 +15,10 @@ ParameterSpace DesignSpace(const std::vector<DesignVariableSpec>& variables) {
   return ParameterSpace(std::move(parameters));
 }
 
-void PutU64(std::string& out, std::uint64_t v) { out.append(reinterpret_cast<const char*>(&v), 8); }
-void PutDouble(std::string& out, double v) { out.append(reinterpret_cast<const char*>(&v), 8); }
-
-class Reader {
- public:
-  explicit Reader(const std::string& in) : in_(in) {}
-  std::uint64_t U64() {
-    std::uint64_t v;
-    Take(&v);
-    return v;
-  }
-  double Double() {
-    double v;
-    Take(&v);
-    return v;
-  }
-  std::string Bytes(std::size_t n) {
-    if (n > in_.size() - pos_) throw std::runtime_error("dispersed samples: truncated result");
-    pos_ += n;
-    return in_.substr(pos_ - n, n);
-  }
-
- private:
-  template <class V>
-  void Take(V* v) {
-    if (8 > in_.size() - pos_) throw std::runtime_error("dispersed samples: truncated result");
-    std::memcpy(v, in_.data() + pos_, 8);
-    pos_ += 8;
-  }
-  const std::string& in_;
-  std::size_t pos_ = 0;
-};
+using detail::PutBytes;
+using detail::PutDouble;
+using detail::PutU64;
+using detail::ByteReader;
 
 }  // namespace
 
@@ -112,31 +84,26 @@ std::vector<PointResult> DispersedSamples::EvaluateAll(std::span<const double> x
   const std::vector<double> point(x.begin(), x.end());
   std::vector<std::size_t> indices(size());
   for (std::size_t s = 0; s < indices.size(); ++s) indices[s] = s;
-  std::vector<PointResult> results(size());
+  std::vector<std::string> bytes(size());  // the coordinator's, as the distributor delivers them
   distributor.Run(
-      indices, 1,
-      [&](std::size_t s) { return SerializePointResult(Evaluate(s, point, with_gradient)); },
-      [&](std::size_t s, std::string bytes) { results[s] = DeserializePointResult(bytes); }, {});
-  if (distributor.ranks() == 1) return results;
-  std::string all;
-  if (distributor.is_coordinator()) {
-    for (const PointResult& r : results) {
-      const std::string bytes = SerializePointResult(r);
-      PutU64(all, bytes.size());
-      all += bytes;
-    }
+      indices, 1, [&](std::size_t s) { return SerializePointResult(Evaluate(s, point, with_gradient)); },
+      [&](std::size_t s, std::string result) { bytes[s] = std::move(result); }, {});
+  if (distributor.ranks() > 1) {  // the same bytes on every rank
+    std::string all;
+    for (const std::string& b : bytes) PutBytes(all, b);
+    all = distributor.Broadcast(std::move(all));
+    ByteReader reader(all, "dispersed samples");
+    for (std::string& b : bytes) b = reader.Bytes();
   }
-  all = distributor.Broadcast(std::move(all));
-  Reader reader(all);
-  for (PointResult& r : results) r = DeserializePointResult(reader.Bytes(reader.U64()));
+  std::vector<PointResult> results;
+  for (const std::string& b : bytes) results.push_back(DeserializePointResult(b));
   return results;
 }
 
 std::string SerializePointResult(const PointResult& r) {
   std::string out;
   PutU64(out, static_cast<std::uint64_t>(r.status));
-  PutU64(out, r.message.size());
-  out += r.message;
+  PutBytes(out, r.message);
   PutU64(out, r.metrics.size());
   for (double m : r.metrics) PutDouble(out, m);
   PutU64(out, r.has_gradient ? r.gradient.size() : 0);
@@ -149,10 +116,10 @@ std::string SerializePointResult(const PointResult& r) {
 }
 
 PointResult DeserializePointResult(const std::string& bytes) {
-  Reader in(bytes);
+  ByteReader in(bytes, "dispersed samples");
   PointResult r;
   r.status = static_cast<PointStatus>(in.U64());
-  r.message = in.Bytes(in.U64());
+  r.message = in.Bytes();
   r.metrics.resize(in.U64());
   for (double& m : r.metrics) m = in.Double();
   r.gradient.resize(in.U64());

@@ -12,11 +12,6 @@ namespace {
 
 std::string CsvNumber(double v) { return std::isfinite(v) ? FormatNumber(v) : ""; }
 
-void NumberOrNull(JsonWriter& j, std::string_view key, double v) {
-  if (std::isfinite(v)) j.Number(key, v);
-  else j.Null(key);
-}
-
 void WriteMetricWindow(JsonWriter& j, const MetricSpec& m) {
   j.String("metric", m.name);
   if (m.reduce == MetricReduce::kMax || m.reduce == MetricReduce::kMin) {
@@ -125,8 +120,8 @@ void WriteVariables(const OptimizationSpec& spec, const OptimizationResult& resu
   for (std::size_t i = 0; i < spec.variables.size(); ++i) {
     const DesignVariableSpec& v = spec.variables[i];
     j.BeginObject().String("path", v.path).Number("value", result.x[i]).Number("initial", v.initial);
-    NumberOrNull(j, "lower", v.lower);
-    NumberOrNull(j, "upper", v.upper);
+    j.Number("lower", v.lower);
+    j.Number("upper", v.upper);
     j.Number("scale", v.scale);
     const std::string bound = BoundReached(v, result.x[i]);
     if (bound.empty()) j.Null("at_bound");
@@ -143,8 +138,8 @@ void WriteObjective(const DesignProblem& problem, const OptimizationResult& resu
   const Evaluation& e = result.optimum;
   const Evaluation& e0 = result.initial;
   j.BeginObject("objective");
-  NumberOrNull(j, "value", e.ok ? problem.UserObjective(e) : NAN);
-  NumberOrNull(j, "initial_value", e0.ok ? problem.UserObjective(e0) : NAN);
+  j.Number("value", e.ok ? problem.UserObjective(e) : NAN);
+  j.Number("initial_value", e0.ok ? problem.UserObjective(e0) : NAN);
   j.BeginArray("terms");
   for (std::size_t k = 0; k < spec.objective.size(); ++k) {
     j.BeginObject();
@@ -152,10 +147,10 @@ void WriteObjective(const DesignProblem& problem, const OptimizationResult& resu
     WriteStatistic(j, spec.objective[k].statistic);
     j.String("label", spec.objective[k].statistic.Label(spec.objective[k].metric.name));
     j.Number("weight", spec.objective[k].weight);
-    NumberOrNull(j, "value", e.ok ? e.metrics[k] : NAN);
-    NumberOrNull(j, "initial_value", e0.ok ? e0.metrics[k] : NAN);
-    NumberOrNull(j, "exact_value", exact_optimum[k]);
-    NumberOrNull(j, "exact_initial_value", exact_initial[k]);
+    j.Number("value", e.ok ? e.metrics[k] : NAN);
+    j.Number("initial_value", e0.ok ? e0.metrics[k] : NAN);
+    j.Number("exact_value", exact_optimum[k]);
+    j.Number("exact_initial_value", exact_initial[k]);
     j.EndObject();
   }
   j.EndArray().EndObject();
@@ -180,10 +175,10 @@ void WriteConstraints(const DesignProblem& problem, const OptimizationResult& re
     if (upper) j.Number("upper", *upper);
     j.Number("scale", k.scale);
     const double g = e.ok ? e.constraint_values[c] : NAN;
-    NumberOrNull(j, "value", g);
-    NumberOrNull(j, "initial_value", e0.ok ? e0.constraint_values[c] : NAN);
-    NumberOrNull(j, "exact_value", exact_optimum[spec.objective.size() + c]);
-    NumberOrNull(j, "exact_initial_value", exact_initial[spec.objective.size() + c]);
+    j.Number("value", g);
+    j.Number("initial_value", e0.ok ? e0.constraint_values[c] : NAN);
+    j.Number("exact_value", exact_optimum[spec.objective.size() + c]);
+    j.Number("exact_initial_value", exact_initial[spec.objective.size() + c]);
     const bool satisfied = std::isfinite(g) && (!lower || (*lower - g) / k.scale <= tol) &&
                            (!upper || (g - *upper) / k.scale <= tol);
     j.Bool("satisfied", satisfied);
@@ -201,8 +196,8 @@ void WriteStarts(const DesignProblem& problem, const OptimizationResult& result,
     j.EndArray().BeginArray("x");
     for (double x : s.x) j.Number(x);
     j.EndArray();
-    NumberOrNull(j, "objective", s.at_x.ok ? problem.UserObjective(s.at_x) : NAN);
-    NumberOrNull(j, "max_violation", s.at_x.ok ? problem.MaxViolation(s.at_x) : NAN);
+    j.Number("objective", s.at_x.ok ? problem.UserObjective(s.at_x) : NAN);
+    j.Number("max_violation", s.at_x.ok ? problem.MaxViolation(s.at_x) : NAN);
     j.Integer("iterations", s.iterations).EndObject();
   }
   j.EndArray();

@@ -24,11 +24,6 @@ void AddUnique(std::vector<MetricSpec>& metrics, MetricSpec m) {
   metrics.push_back(m);
 }
 
-void NumberOrNull(JsonWriter& j, std::string_view key, double v) {
-  if (std::isfinite(v)) j.Number(key, v);
-  else j.Null(key);
-}
-
 /// A metric's values over the samples that flew.
 std::vector<double> Values(const ValidatedDesign& d, std::size_t metric) {
   std::vector<double> values;
@@ -114,19 +109,19 @@ void WriteValidationJson(JsonWriter& j, const RobustValidation& v) {
     for (std::size_t m = 0; m < v.metrics.size(); ++m) {
       const SampleSummary& s = d.summaries[m];
       j.BeginObject().String("metric", v.metrics[m].name).Integer("n", static_cast<long long>(s.n));
-      NumberOrNull(j, "mean", s.mean);
-      NumberOrNull(j, "mean_lower", s.mean_lower);
-      NumberOrNull(j, "mean_upper", s.mean_upper);
-      NumberOrNull(j, "std", s.std_dev);
-      NumberOrNull(j, "min", s.min);
-      NumberOrNull(j, "max", s.max);
-      NumberOrNull(j, "cvar95", d.cvar95[m]);
+      j.Number("mean", s.mean);
+      j.Number("mean_lower", s.mean_lower);
+      j.Number("mean_upper", s.mean_upper);
+      j.Number("std", s.std_dev);
+      j.Number("min", s.min);
+      j.Number("max", s.max);
+      j.Number("cvar95", d.cvar95[m]);
       j.BeginArray("percentiles");
       for (const PercentileEstimate& p : s.percentiles) {
         j.BeginObject().Number("p", p.p);
-        NumberOrNull(j, "value", p.value);
-        NumberOrNull(j, "lower", p.lower);
-        NumberOrNull(j, "upper", p.upper);
+        j.Number("value", p.value);
+        j.Number("lower", p.lower);
+        j.Number("upper", p.upper);
         j.EndObject();
       }
       j.EndArray().EndObject();

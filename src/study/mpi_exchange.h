@@ -16,6 +16,7 @@
 #include <list>
 #include <stdexcept>
 
+#include "study/byte_stream.h"
 #include "study/distributor_internal.h"
 
 namespace sixdof::detail::mpi {
@@ -26,41 +27,13 @@ constexpr auto kIdlePoll = std::chrono::microseconds(1000);  // while samples ar
 constexpr auto kWaitPoll = std::chrono::microseconds(100);   // short waits (sends, broadcasts)
 enum Kind : std::uint64_t { kRequest = 0, kFinal = 1 };
 
-/// Appends `v` (8 bytes) / `bytes` (its size, then itself) to `out`.
-inline void PutU64(std::string& out, std::uint64_t v) {
-  out.append(reinterpret_cast<const char*>(&v), 8);
-}
-inline void PutBytes(std::string& out, const std::string& bytes) {
-  PutU64(out, bytes.size());
-  out += bytes;
-}
+using detail::PutBytes;
+using detail::PutU64;
 
-/// Reads what PutU64 / PutBytes wrote; throws on a truncated message.
-class Reader {
+/// detail::ByteReader of the distributor's messages.
+class Reader : public detail::ByteReader {
  public:
-  explicit Reader(const std::string& in) : in_(in) {}
-  /// The next 8-byte integer.
-  std::uint64_t U64() {
-    std::uint64_t v;
-    Need(8);
-    std::memcpy(&v, in_.data() + pos_, 8);
-    pos_ += 8;
-    return v;
-  }
-  /// The next byte string.
-  std::string Bytes() {
-    const std::uint64_t n = U64();
-    Need(n);
-    pos_ += n;
-    return in_.substr(pos_ - n, n);
-  }
-
- private:
-  void Need(std::uint64_t n) const {
-    if (n > in_.size() - pos_) throw std::runtime_error("MPI distributor: truncated message");
-  }
-  const std::string& in_;
-  std::size_t pos_ = 0;
+  explicit Reader(const std::string& in) : detail::ByteReader(in, "MPI distributor") {}
 };
 
 /// `n` as an MPI count; throws std::length_error over INT_MAX.
