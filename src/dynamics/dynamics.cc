@@ -1,5 +1,6 @@
 #include "sixdof/dynamics/dynamics.h"
 
+#include "dynamics/powered_dynamics.h"
 #include "sixdof/core/scalar.h"
 #include "sixdof/math/rotation.h"
 
@@ -8,7 +9,7 @@ namespace sixdof {
 template <typename T>
 StateVector<T> CalcTimeDerivatives(const Model<T>& model, const T& t, const StateVector<T>& y,
                                    FlightCondition<T>* condition, AeroLoads<T>* loads_out,
-                                   AeroSwitch aero) {
+                                   AeroSwitch aero, Constraint constraint) {
   const FlightCondition<T> fc = CalcFlightCondition(
       model, t, y, condition != nullptr ? ConditionDetail::kFull : ConditionDetail::kDynamics);
   bool aero_on = aero == AeroSwitch::kOn;
@@ -17,6 +18,11 @@ StateVector<T> CalcTimeDerivatives(const Model<T>& model, const T& t, const Stat
               Value(fc.geodetic.altitude_m) <= *model.aero.force_free_above_m;
   }
   const AeroLoads<T> loads = aero_on ? CalcAeroLoads(model.aero, fc.aero) : AeroLoads<T>{};
+  if (model.powered() || constraint != Constraint::kFree) {
+    if (condition != nullptr) *condition = fc;
+    if (loads_out != nullptr) *loads_out = loads;
+    return CalcPoweredDerivatives(model, t, y, fc, loads, constraint);
+  }
 
   const Vec3<T> p_I = PositionI(y);
   const Vec3<T> w = RatesB(y);
@@ -44,9 +50,10 @@ StateVector<T> CalcTimeDerivatives(const Model<T>& model, const T& t, const Stat
 template StateVector<double> CalcTimeDerivatives<double>(const Model<double>&, const double&,
                                                          const StateVector<double>&,
                                                          FlightCondition<double>*,
-                                                         AeroLoads<double>*, AeroSwitch);
+                                                         AeroLoads<double>*, AeroSwitch,
+                                                         Constraint);
 template StateVector<Jet> CalcTimeDerivatives<Jet>(const Model<Jet>&, const Jet&,
                                                    const StateVector<Jet>&, FlightCondition<Jet>*,
-                                                   AeroLoads<Jet>*, AeroSwitch);
+                                                   AeroLoads<Jet>*, AeroSwitch, Constraint);
 
 }  // namespace sixdof

@@ -127,8 +127,11 @@ std::string FormatKeyLine(std::string_view name, const std::string& value, std::
 std::string FormatSchemaTables(const Schema& schema, const void* object, std::string_view prefix) {
   std::string text = KeyLines(schema, object, "");
   for (const std::string_view section : KeySections(schema)) {
-    text += "\n[" + std::string(prefix) + std::string(section) + "]\n";
-    text += KeyLines(schema, object, section);
+    // A section whose keys are all optional and unset ([launcher] of a problem without
+    // one) is left out.
+    const std::string lines = KeyLines(schema, object, section);
+    if (lines.empty()) continue;
+    text += "\n[" + std::string(prefix) + std::string(section) + "]\n" + lines;
   }
   for (const SchemaTable& table : schema.tables) text += TableText(table, object, prefix);
   return text;

@@ -207,6 +207,80 @@ AeroModel<T> BuildAero(const AeroSpec& a, ScalarSource<T>& get) {
   return aero;
 }
 
+/// Motor k of the problem: "motor[k].<key>" paths may carry derivatives.
+template <typename T>
+Motor<T> BuildMotor(const MotorSpec& m, std::size_t k, ScalarSource<T>& get) {
+  const std::string prefix = "motor[" + std::to_string(k) + "].";
+  const auto g = [&](const char* key, double value) { return get(prefix + key, value); };
+  Motor<T> motor;
+  motor.curve = {m.time_s, m.thrust_n};
+  motor.ignition_time_s = g("ignition_time_s", m.ignition_time_s);
+  motor.thrust_scale = g("thrust_scale", m.thrust_scale);
+  motor.propellant_mass_kg = g("propellant_mass_kg", m.propellant_mass_kg.value_or(0.0));
+  if (m.exhaust_velocity_mps) {
+    motor.exhaust_velocity_mps = g("exhaust_velocity_mps", *m.exhaust_velocity_mps);
+  }
+  motor.nozzle_exit_area_m2 = m.nozzle_exit_area_m2;
+  motor.vacuum_thrust = m.vacuum_thrust;
+  motor.nozzle_station_m = g("nozzle_station_m", m.nozzle_station_m);
+  const double propellant_station = m.propellant_station_m.value_or(m.nozzle_station_m);
+  motor.propellant_station_m = g("propellant_station_m", propellant_station);
+  motor.misalignment_y_rad = g("misalignment_y_deg", m.misalignment_y_deg) * T(units::kDegToRad);
+  motor.misalignment_z_rad = g("misalignment_z_deg", m.misalignment_z_deg) * T(units::kDegToRad);
+  motor.offset_y_m = g("offset_y_m", m.offset_y_m);
+  motor.offset_z_m = g("offset_z_m", m.offset_z_m);
+  motor.case_mass_kg = g("case_mass_kg", m.case_mass_kg);
+  motor.case_station_m = g("case_station_m", m.case_station_m.value_or(propellant_station));
+  motor.case_inertia_axial_kgm2 = g("case_inertia_axial_kgm2", m.case_inertia_axial_kgm2);
+  motor.case_inertia_transverse_kgm2 =
+      g("case_inertia_transverse_kgm2", m.case_inertia_transverse_kgm2);
+  if (m.grain_count > 0) {
+    motor.grains = BatesGrains{m.grain_count,          m.grain_density_kgpm3,
+                               m.grain_outer_radius_m, m.grain_inner_radius_m,
+                               m.grain_height_m,       m.grain_separation_m,
+                               m.grain_radial_only};
+  }
+  PrepareMotor(&motor);
+  return motor;
+}
+
+/// The dry vehicle and its motors, when the problem has [[motor]] tables.
+template <typename T>
+Propulsion<T> BuildPropulsion(const ProblemSpec& spec, const MassProperties<T>& dry,
+                              ScalarSource<T>& get) {
+  Propulsion<T> p;
+  if (spec.aero.moment_reference_station_m) {
+    p.moment_reference_station_m =
+        get("aero.moment_reference_station_m", *spec.aero.moment_reference_station_m);
+  }
+  if (spec.motors.empty()) return p;
+  p.dry_mass_kg = dry.mass_kg;
+  p.dry_inertia_kgm2 = dry.inertia_kgm2;
+  p.dry_station_m = get("vehicle.cg_station_m", spec.vehicle.cg_station_m.value_or(0.0));
+  for (std::size_t k = 0; k < spec.motors.size(); ++k) {
+    p.motors.push_back(BuildMotor(spec.motors[k], k, get));
+  }
+  return p;
+}
+
+/// The launcher along elevation/azimuth at the initial position (after the initial state).
+template <typename T>
+Launcher<T> BuildLauncher(const LauncherSpec& l, const Model<T>& model, const T& t0,
+                          const StateVector<T>& y0) {
+  Launcher<T> launcher;
+  if (!l.present()) return launcher;
+  launcher.length_m = *l.length_m;
+  launcher.friction_coefficient = l.friction_coefficient.value_or(0.0);
+  launcher.allow_roll = l.allow_roll.value_or(false);
+  const Mat3<T> R_IE = model.earth.CalcR_IE(t0);
+  launcher.direction_E = R_IE.transpose() * AttitudeR_IB(y0).col(0);  // the body axis
+  launcher.origin_E = R_IE.transpose() * PositionI(y0);
+  if (model.powered()) {
+    launcher.initial_cg_station_m = EvaluatePropulsion(model.propulsion, t0, T(0.0)).cg_station_m;
+  }
+  return launcher;
+}
+
 IntegratorOptions BuildIntegrator(const IntegratorSpec& i, const DynamicsSpec& d) {
   IntegratorOptions o;
   o.method = i.method == "rk4"      ? IntegratorMethod::kRk4
@@ -245,6 +319,7 @@ Scenario<T> BuildScenario(const ProblemSpec& spec, const ParameterSeeds<T>& seed
                                       get("vehicle.inertia_y_kgm2", spec.vehicle.inertia_y_kgm2),
                                       get("vehicle.inertia_z_kgm2", spec.vehicle.inertia_z_kgm2));
   s.model.aero = BuildAero(spec.aero, get);
+  s.model.propulsion = BuildPropulsion(spec, s.model.mass, get);
   s.model.body_axes = spec.dynamics.body_axes == "nonrolling" ? BodyAxes::kNonrolling
                                                               : BodyAxes::kRolling;
   s.initial_time_s = T(spec.initial.time_s);
@@ -279,8 +354,19 @@ Scenario<T> BuildScenario(const ProblemSpec& spec, const ParameterSeeds<T>& seed
     ic.roll_rad = get("initial.roll_deg", in.roll_deg) * T(units::kDegToRad);
     ic.rates_B = rates;
     ic.rates_relative_to_earth = in.rates_relative_to == "earth";
+    if (spec.launcher.present()) {
+      // On the launcher: at rest on the Earth, along its axis; only roll (allow_roll).
+      ic.velocity_earth_N = Vec3<T>::Zero();
+      const LauncherSpec& l = spec.launcher;
+      ic.yaw_rad = get("launcher.azimuth_deg", l.azimuth_deg.value_or(0.0)) * T(units::kDegToRad);
+      ic.pitch_rad = get("launcher.elevation_deg", l.elevation_deg.value_or(90.0)) *
+                     T(units::kDegToRad);
+      ic.rates_B = Vec3<T>(l.allow_roll.value_or(false) ? rates.x() : T(0.0), T(0.0), T(0.0));
+      ic.rates_relative_to_earth = true;
+    }
     s.initial_state = CalcGeodeticInitialState(s.model, ic, T(in.time_s));
   }
+  s.model.launcher = BuildLauncher(spec.launcher, s.model, s.initial_time_s, s.initial_state);
 
   s.integrator = BuildIntegrator(spec.integrator, spec.dynamics);
   s.integrator.max_wall_time_s = CurrentInputPolicy().max_run_time_s;  // a guard, README "Limits"

@@ -98,6 +98,26 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
                  {}, kRequired),
       SIXDOF_KEY(vehicle, inertia_z_kgm2, "kg m^2", "transverse principal moment of inertia I_z",
                  {}, kRequired),
+      SIXDOF_KEY(vehicle, cg_station_m, "m",
+                 "body station of the centre of mass (x_B forward from a datum of your choice; "
+                 "with [[motor]] tables the vehicle is the one without propellant)",
+                 {}, {}, "0"),
+      SIXDOF_KEY(vehicle, aft_station_m, "m",
+                 "body station of the aft end (with nose_station_m: motors must lie between)"),
+      SIXDOF_KEY(vehicle, nose_station_m, "m", "body station of the nose tip"),
+      // [launcher]
+      SIXDOF_KEY(launcher, length_m, "m",
+                 "travel along the rail or tube until the vehicle leaves it; unset: no launcher",
+                 {}, {}, "no launcher"),
+      SIXDOF_KEY(launcher, elevation_deg, "deg",
+                 "launcher axis above the local horizontal (sets the initial attitude; required "
+                 "with length_m)"),
+      SIXDOF_KEY(launcher, azimuth_deg, "deg", "launcher axis, clockwise from north", {}, {},
+                 "0"),
+      SIXDOF_KEY(launcher, friction_coefficient, "",
+                 "Coulomb friction coefficient against the launcher's reaction", {}, {}, "0"),
+      SIXDOF_KEY(launcher, allow_roll, "", "the vehicle may roll about its axis on the launcher",
+                 {}, {}, "false"),
       // [aero]
       SIXDOF_KEY(aero, model, "",
                  "aerodynamic model: constant coefficients, or the report's tables (eq 6) in "
@@ -114,6 +134,8 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
                  "nol: period of the roll-dependent coefficients, 90, 180 or 360 (KY(11))"),
       SIXDOF_KEY(aero, force_free_above_m, "m",
                  "A_H: no aerodynamic force or moment above this altitude (report option c)"),
+      SIXDOF_KEY(aero, moment_reference_station_m, "m",
+                 "body station the moment coefficients refer to; unset: the centre of mass"),
       SIXDOF_KEY(aero, reference_area_m2, "m^2", "reference area S", {}, kRequired),
       SIXDOF_KEY(aero, reference_length_m, "m",
                  "reference length d; default of the three lengths below", {}, kRequiredForMoments,

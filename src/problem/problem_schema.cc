@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "problem/motor_schema.h"
 #include "problem/problem_registry.h"
 #include "problem/table_section_schema.h"
 #include "sixdof/core/error.h"
@@ -54,6 +55,33 @@ std::optional<std::pair<const KeyInfo*, std::size_t>> ListElement(std::string_vi
   return std::pair{key, k};
 }
 
+/// "motor[k].<key>" of a numeric [[motor]] key: the key and k (k not checked).
+std::optional<std::pair<const SchemaKey*, std::size_t>> MotorElement(std::string_view path) {
+  constexpr std::string_view kPrefix = "motor[";
+  if (!path.starts_with(kPrefix)) return std::nullopt;
+  const std::size_t close = path.find("].");
+  if (close == std::string_view::npos || close == kPrefix.size()) return std::nullopt;
+  std::size_t k = 0;
+  for (const char c : path.substr(kPrefix.size(), close - kPrefix.size())) {
+    if (c < '0' || c > '9' || k > 100'000) return std::nullopt;
+    k = 10 * k + static_cast<std::size_t>(c - '0');
+  }
+  const SchemaKey* key = MotorSchema().FindKey(path.substr(close + 2));
+  if (key == nullptr || !key->IsNumericScalar() || key->get == nullptr) return std::nullopt;
+  return std::pair{key, k};
+}
+
+/// The motor of a MotorElement path, checked to exist.
+template <class Spec>
+auto& MotorOf(Spec& spec, std::string_view path, std::size_t k, const std::string& value_text) {
+  if (k >= spec.motors.size()) {
+    ThrowScalarPathError(path, value_text,
+                         "a [[motor]] of the problem, which has " +
+                             std::to_string(spec.motors.size()) + " (indices from 0)");
+  }
+  return spec.motors[k];
+}
+
 /// The list of a list-element path, its element checked to exist.
 std::vector<double> ListOf(const ProblemSpec& spec, std::string_view path, const KeyInfo& key,
                            std::size_t k, const std::string& value_text) {
@@ -76,8 +104,13 @@ void FinishProblem(void* object, ReadScope& scope) {
 }  // namespace
 
 const Schema& ProblemSchema() {
-  static const Schema schema = SchemaOf<ProblemSpec>("problem", ProblemRegistryKeys(),
-                                                     ProblemTableSections(), &FinishProblem);
+  static const Schema schema = [] {
+    std::vector<SchemaTable> tables = ProblemTableSections();
+    tables.push_back(ArrayOf<&ProblemSpec::motors>(
+        "motor", MotorSchema(), "a solid rocket motor: thrust curve, propellant, grains"));
+    return SchemaOf<ProblemSpec>("problem", ProblemRegistryKeys(), std::move(tables),
+                                 &FinishProblem);
+  }();
   return schema;
 }
 
@@ -102,6 +135,7 @@ std::vector<std::string_view> NumericScalarPaths() {
 
 bool IsRealScalarPath(std::string_view path) {
   if (IsTableScalarPath(path) || ListElement(path)) return true;
+  if (const auto motor = MotorElement(path)) return motor->first->rule.kind == ValueKind::kNumber;
   const KeyInfo* key = FindKey(path);
   return key != nullptr && key->rule.kind == ValueKind::kNumber;
 }
@@ -111,7 +145,9 @@ std::optional<double> GetScalar(const ProblemSpec& spec, std::string_view path) 
   if (const auto element = ListElement(path)) {
     return ListOf(spec, path, *element->first, element->second, "")[element->second];
   }
-  const InputValue value = NumericKey(path, "").get(&spec);
+  const auto motor = MotorElement(path);
+  const InputValue value = motor ? motor->first->get(&MotorOf(spec, path, motor->second, ""))
+                                 : NumericKey(path, "").get(&spec);
   if (const auto* number = std::get_if<double>(&value)) return *number;
   if (const auto* integer = std::get_if<std::int64_t>(&value)) {
     return static_cast<double>(*integer);
@@ -132,9 +168,12 @@ void SetScalar(ProblemSpec& spec, std::string_view path, double value) {
     element->first->set(&spec, list);
     return;
   }
-  const KeyInfo& key = NumericKey(path, value_text);
+  const auto motor = MotorElement(path);
+  const KeyInfo& key = motor ? *motor->first : NumericKey(path, value_text);
+  void* object = motor ? static_cast<void*>(&MotorOf(spec, path, motor->second, value_text))
+                       : static_cast<void*>(&spec);
   if (key.rule.kind == ValueKind::kNumber) {
-    key.set(&spec, value);
+    key.set(object, value);
     return;
   }
   // [-2^31, 2^31) and [-2^63, 2^63) are exact in double.
@@ -145,7 +184,7 @@ void SetScalar(ProblemSpec& spec, std::string_view path, double value) {
                          "an integer from " + std::to_string(key.rule.integer_min) + " to " +
                              std::to_string(key.rule.integer_max));
   }
-  key.set(&spec, static_cast<std::int64_t>(value));
+  key.set(object, static_cast<std::int64_t>(value));
 }
 
 std::string DescribeExpected(const KeyInfo& key) { return key.rule.Describe(); }

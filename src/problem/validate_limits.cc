@@ -99,6 +99,7 @@ void CheckLimits(const ProblemSpec& spec, const FailFunction& fail) {
   CheckDensityDeviation(spec, fail);
   CheckInitialAltitude(spec, fail);
   CheckTableSizes(spec, fail);
+  CheckPowered(spec, fail);
 }
 
 }  // namespace sixdof::internal

@@ -20,6 +20,12 @@ using FailFunction = std::function<void(std::string_view path, std::string value
 /// - the initial altitude within the atmosphere model's range (the model never extrapolates,
 ///   and its range event only fires on a crossing);
 /// - every table within the policy's max_table_points.
+/// Ends with CheckPowered.
 void CheckLimits(const ProblemSpec& spec, const FailFunction& fail);
+
+/// A powered problem (validate_powered.cc): motors within the body (when its stations are
+/// given); a launcher's elevation, the geodetic initial set and rolling axes it needs, and
+/// no initial velocity, attitude or transverse rate of the file's own (the launcher sets them).
+void CheckPowered(const ProblemSpec& spec, const FailFunction& fail);
 
 }  // namespace sixdof::internal

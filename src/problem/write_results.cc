@@ -10,6 +10,7 @@
 #include "sixdof/core/json_writer.h"
 #include "sixdof/core/provenance.h"
 #include "sixdof/simulation/flight_summary.h"
+#include "sixdof/simulation/launch_frame.h"
 #include "sixdof/simulation/output_row.h"
 
 namespace sixdof {
@@ -18,7 +19,8 @@ std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResu
                                 std::span<const int> columns) {
   std::vector<int> all;
   if (columns.empty()) {
-    for (int c = 0; c < kNumOutputColumns; ++c) all.push_back(c);
+    const int count = model.powered() ? kNumOutputColumns : kNumUnpoweredOutputColumns;
+    for (int c = 0; c < count; ++c) all.push_back(c);
     columns = all;
   }
   std::string text;
@@ -65,6 +67,46 @@ void WriteFlightFigures(const FlightSummary& f, JsonWriter* j) {
       .EndObject();
 }
 
+/// The event's flight condition under the columns' names.
+void WriteEventFigures(const OutputRow<double>& row, JsonWriter* j) {
+  WriteColumns(row, {kColTime, kColAltitude, kColLaunchUp, kColDownrange, kColSpeedEarth,
+                     kColAirspeed, kColMach, kColFlightPathAngle, kColTotalAoa, kColP,
+                     kColMass, kColThrust}, j);
+}
+
+/// A powered flight's events (ignition, burnout, rail exit, apogee) in time order, and the
+/// rail exit and the last burnout on their own.
+void WriteEvents(const Model<double>& model, const SimulationResult<double>& result,
+                 JsonWriter* j) {
+  const LaunchPoint<double> launch = CalcLaunchPoint(model, result);
+  std::vector<OutputRow<double>> rows;
+  for (const EventRecord<double>& e : result.events) {
+    rows.push_back(CalcOutputRow(model, TrajectorySample<double>{e.time_s, e.state, 0.0}, launch));
+  }
+  j->BeginArray("events");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    j->BeginObject().String("name", result.events[i].name);
+    WriteEventFigures(rows[i], j);
+    j->EndObject();
+  }
+  j->EndArray();
+  int rail_exit = -1, burnout = -1;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (result.events[i].name == "rail_exit") rail_exit = static_cast<int>(i);
+    if (result.events[i].name.starts_with("burnout")) burnout = static_cast<int>(i);
+  }
+  if (rail_exit >= 0) {
+    j->BeginObject("rail_exit");
+    WriteEventFigures(rows[static_cast<std::size_t>(rail_exit)], j);
+    j->EndObject();
+  }
+  if (burnout >= 0) {
+    j->BeginObject("burnout");
+    WriteEventFigures(rows[static_cast<std::size_t>(burnout)], j);
+    j->EndObject();
+  }
+}
+
 }  // namespace
 
 std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
@@ -96,6 +138,7 @@ std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& s
       .String("over", "output samples")
       .EndObject();
   WriteFlightFigures(flight, &j);
+  if (!result.events.empty()) WriteEvents(scenario.model, result, &j);
   if (resonance != nullptr) WriteResonanceJson(*resonance, &j);
 
   const IntegratorStats& st = result.stats;

@@ -1,6 +1,9 @@
 #include "simulation/driver.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <type_traits>
 #include <string>
 #include <utility>
 
@@ -8,6 +11,7 @@
 #include "sixdof/core/scalar.h"
 #include "simulation/brent_termination.h"
 #include "simulation/event_set.h"
+#include "simulation/events.h"
 #include "simulation/fnol3_listing_stepper.h"
 #include "simulation/observer.h"
 #include "simulation/one_step_stepper.h"
@@ -49,6 +53,13 @@ class Driver {
   }
   /// One committed step (see driver.h).
   Next Process(const StepView<T>& step);
+  /// The derivatives of the state across a switch at (t, *y) whose right-hand side jumps
+  /// from f_before to the new phase's f+ (the saltation matrix of a state-dependent switch):
+  /// dy+/dp = dy-/dp + (f_before - f+) dt_s/dp, dt_s/dp = -(dg/dp) / (dg/dt), with dg/dp the
+  /// derivative part of g on the state and dg/dt by central differences along f_before.
+  /// Derivative parts only: the values are unchanged.
+  void ApplySaltation(const EventFunction& g, double t, const StateVector<T>& f_before,
+                      StateVector<T>* y);
   void Fail(SimulationStatus status, const std::string& message, double t,
             const StateVector<T>& y, double h) {
     EndWithFailure(status, message, &result_);
@@ -159,8 +170,17 @@ typename Driver<T, StepperT, Termination>::Next Driver<T, StepperT, Termination>
   observer_.Emit(*step.dense, t_stop, y_stop, step.h);
   observer_.AfterStep(result_.stats.steps, step.final, t_stop, y_stop, step.h);
   if (cut) {
-    events_.Switch(switching, &rhs_.phase);
-    stepper_.Restart(t_stop, y_stop, rhs_(t_stop, y_stop));
+    if (!events_.SwitchName(switching).empty()) {
+      result_.events.push_back({events_.SwitchName(switching), t_stop, y_stop});
+    }
+    if constexpr (std::is_same_v<T, double>) {
+      events_.Switch(switching, &rhs_.phase);
+    } else {
+      const StateVector<T> f_before = rhs_(t_stop, y_cut_);
+      events_.Switch(switching, &rhs_.phase);
+      ApplySaltation(events_.SwitchFunction(switching), t_stop, f_before, &y_cut_);
+    }
+    stepper_.Restart(t_stop, y_cut_, rhs_(t_stop, y_cut_));
     return Next::kCut;
   }
   if (step.final) {
@@ -170,6 +190,32 @@ typename Driver<T, StepperT, Termination>::Next Driver<T, StepperT, Termination>
     return Next::kEnded;
   }
   return Next::kContinue;
+}
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+void Driver<T, StepperT, Termination>::ApplySaltation(const EventFunction& g, double t,
+                                                      const StateVector<T>& f_before,
+                                                      StateVector<T>* y) {
+  const StateVector<T> f_after = rhs_(t, *y);
+  const T g_jet = EvaluateEvent(g, s_.model, t, *y);
+  StateVector<double> y_value, f_value;
+  for (int i = 0; i < kStateSize; ++i) {
+    y_value(i) = Value((*y)(i));
+    f_value(i) = Value(f_before(i));
+  }
+  const double delta = 1e-6 * std::max(1.0, std::abs(t));
+  const auto g_at = [&](double sign) {
+    StateVector<T> shifted = *y;
+    for (int i = 0; i < kStateSize; ++i) shifted(i) = T(y_value(i) + sign * delta * f_value(i));
+    return Value(EvaluateEvent(g, s_.model, t + sign * delta, shifted));
+  };
+  const double g_dot = (g_at(1.0) - g_at(-1.0)) / (2.0 * delta);
+  if (!(std::abs(g_dot) > 1e-300)) return;  // a tangential crossing: no defined switch time
+  const auto dts_dp = -g_jet.v / g_dot;
+  for (int i = 0; i < kStateSize; ++i) {
+    (*y)(i).v += (Value(f_before(i)) - Value(f_after(i))) * dts_dp;
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "sixdof/core/scalar.h"
 #include "sixdof/math/root_finding.h"
+#include "sixdof/vehicle/motor.h"
 
 namespace sixdof {
 
@@ -15,6 +16,36 @@ std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model) {
     };
     events.push_back(
         {{EventQuantity::kAltitude, *model.aero.force_free_above_m, true}, aero_off_above});
+  }
+  const SwitchAction none = [](bool, FlightPhase*) {};
+  const auto once = [&](EventFunction g, SwitchAction action, std::string name) {
+    SwitchingEvent e{g, std::move(action)};
+    e.name = std::move(name);
+    e.once = true;
+    events.push_back(std::move(e));
+  };
+  if (model.launcher.present()) {
+    // g = L - travel: on the launcher while g > 0.
+    once({EventQuantity::kLauncherTravel, model.launcher.length_m, false},
+         [](bool on, FlightPhase* phase) {
+           phase->constraint = on ? Constraint::kOnLauncher : Constraint::kFree;
+         },
+         "rail_exit");
+    // g = -drive: held at rest while the forces push the vehicle back (thrust below weight).
+    once({EventQuantity::kLauncherDrive, 0.0, false},
+         [](bool held, FlightPhase* phase) {
+           phase->constraint = held ? Constraint::kHeldOnLauncher : Constraint::kOnLauncher;
+         },
+         "lift_off");
+  }
+  for (std::size_t i = 0; i < model.propulsion.motors.size(); ++i) {
+    const Motor<T>& motor = model.propulsion.motors[i];
+    const std::string n = std::to_string(i + 1);
+    once({EventQuantity::kTime, Value(motor.ignition_time_s), false}, none, "ignition_" + n);
+    once({EventQuantity::kTime, Value(BurnoutTime(motor)), false}, none, "burnout_" + n);
+  }
+  if (model.powered() || model.launcher.present()) {
+    once({EventQuantity::kVerticalSpeed, 0.0, true}, none, "apogee");
   }
   return events;
 }
@@ -52,6 +83,7 @@ int EventSet<T>::LocateSwitch(const StepView<T>& step, double* t_switch) const {
   int first = -1;
   for (std::size_t i = 0; i < switching_.size(); ++i) {
     const SwitchingEvent& e = switching_[i];
+    if (e.once && (e.fired || !e.g_positive)) continue;  // EndStep follows its rise
     const double g_new = Evaluate(e.g, step.t1, *step.y1);
     if ((g_new > 0.0) == e.g_positive) continue;  // still on the same side
     const auto g = [&](double t) { return Evaluate(e.g, t, step.dense->Evaluate(t)); };
@@ -72,6 +104,7 @@ void EventSet<T>::Switch(int index, FlightPhase* phase) {
   SwitchingEvent& e = switching_[static_cast<std::size_t>(index)];
   e.g_positive = !e.g_positive;
   e.action(e.g_positive, phase);
+  if (e.once) e.fired = true;
 }
 
 template <typename T>
@@ -79,6 +112,9 @@ void EventSet<T>::EndStep(double t, const StateVector<T>& y) {
   for (TerminalEventState& e : terminal_) {
     e.g_start = e.g_end;
     e.g_end = Evaluate(e.event.g, t, y);
+  }
+  for (SwitchingEvent& e : switching_) {
+    if (e.once && !e.fired && !e.g_positive) e.g_positive = Evaluate(e.g, t, y) > 0.0;
   }
 }
 

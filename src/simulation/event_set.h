@@ -16,6 +16,7 @@
 // terminal events are located in the step up to that cut.
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "sixdof/simulation/scenario.h"
@@ -33,6 +34,11 @@ struct SwitchingEvent {
   EventFunction g;
   SwitchAction action;
   bool g_positive = false;  ///< the side of g the current phase belongs to
+  std::string name;         ///< recorded in SimulationResult::events when not empty
+  /// Fires once, from g > 0 to g <= 0 only: a rise through zero just changes its side
+  /// without cutting the step (apogee: the vertical speed rises from 0 on the launcher).
+  bool once = false;
+  bool fired = false;
 };
 
 /// A terminal event and its g at the start and the end of the current step.
@@ -42,7 +48,9 @@ struct TerminalEventState {
   double g_end = 0.0;
 };
 
-/// The model's switching events: the force-free altitude when aero.force_free_above_m is set.
+/// The model's switching events: the force-free altitude when aero.force_free_above_m is set;
+/// a powered vehicle's ignitions, burnouts and apogee, and the rail exit of a launcher (each
+/// once; a time event changes no phase: it cuts the step where the thrust has a kink).
 template <typename T>
 std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model);
 
@@ -65,6 +73,14 @@ class EventSet {
 
   /// Switching event `index` fires: its side flips and its action sets the phase.
   void Switch(int index, FlightPhase* phase);
+  /// Its event function.
+  const EventFunction& SwitchFunction(int index) const {
+    return switching_[static_cast<std::size_t>(index)].g;
+  }
+  /// Its name ("" for the force-free altitude, which is not recorded).
+  const std::string& SwitchName(int index) const {
+    return switching_[static_cast<std::size_t>(index)].name;
+  }
 
   /// The step ends at (t, y) (before t1 when cut): g of the terminal events there becomes
   /// their g_end, and the previous end their g_start. The termination policy reads both.

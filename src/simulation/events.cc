@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "sixdof/core/scalar.h"
+#include "dynamics/launcher_dynamics.h"
+#include "dynamics/powered_dynamics.h"
 
 namespace sixdof {
 
@@ -32,11 +34,27 @@ template <typename T>
 T EvaluateEvent(const EventFunction& event, const Model<T>& model, double t,
                 const StateVector<T>& y) {
   T quantity;
-  if (event.quantity == EventQuantity::kAltitude) {
-    const Vec3<T> p_E = model.earth.CalcR_IE(T(t)).transpose() * PositionI(y);
-    quantity = model.earth.CalcLocalVertical(p_E, /*angles=*/false).position.altitude_m;
-  } else {
-    quantity = CalcFlightCondition(model, T(t), y).aero.total_aoa_rad;
+  switch (event.quantity) {
+    case EventQuantity::kAltitude: {
+      const Vec3<T> p_E = model.earth.CalcR_IE(T(t)).transpose() * PositionI(y);
+      quantity = model.earth.CalcLocalVertical(p_E, /*angles=*/false).position.altitude_m;
+      break;
+    }
+    case EventQuantity::kTotalAoa:
+      quantity = CalcFlightCondition(model, T(t), y).aero.total_aoa_rad;
+      break;
+    case EventQuantity::kTime:
+      quantity = T(t);
+      break;
+    case EventQuantity::kLauncherTravel:
+      quantity = LauncherTravel(model, T(t), y);
+      break;
+    case EventQuantity::kLauncherDrive:
+      quantity = CalcLauncherDrive(model, T(t), y);
+      break;
+    case EventQuantity::kVerticalSpeed:
+      quantity = -CalcFlightCondition(model, T(t), y).v_earth_N.z();
+      break;
   }
   const T g = quantity - T(event.threshold);
   return event.falling ? g : -g;

@@ -13,7 +13,14 @@
 
 namespace sixdof {
 
-enum class EventQuantity { kAltitude, kTotalAoa };
+enum class EventQuantity {
+  kAltitude,
+  kTotalAoa,
+  kTime,            ///< t (a powered vehicle's ignitions and burnouts)
+  kLauncherTravel,  ///< the vehicle's travel along its launcher (dynamics/launcher.h)
+  kLauncherDrive,   ///< the acceleration the forces would give along the launcher
+  kVerticalSpeed,   ///< up component of the velocity relative to the Earth (apogee)
+};
 
 /// g(t, y) = +-(quantity - threshold).
 struct EventFunction {

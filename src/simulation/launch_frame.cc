@@ -27,8 +27,16 @@ LaunchPoint<T> CalcLaunchPoint(const FlightCondition<T>& first) {
 
 template <typename T>
 LaunchPoint<T> CalcLaunchPoint(const Model<T>& model, const TrajectorySample<T>& first) {
-  return CalcLaunchPoint(
-      CalcFlightCondition(model, first.time_s, first.state, ConditionDetail::kFull));
+  const FlightCondition<T> fc =
+      CalcFlightCondition(model, first.time_s, first.state, ConditionDetail::kFull);
+  LaunchPoint<T> launch = CalcLaunchPoint(fc);
+  if (model.launcher.present()) {
+    // At rest on a launcher: the launcher's azimuth (north when it is vertical).
+    using std::atan2;
+    const Vec3<T> d_N = fc.R_EN.transpose() * model.launcher.direction_E;
+    if (Value(SafeHypot(d_N.x(), d_N.y())) >= 1e-9) launch.azimuth_rad = atan2(d_N.y(), d_N.x());
+  }
+  return launch;
 }
 
 template <typename T>

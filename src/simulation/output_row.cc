@@ -24,7 +24,8 @@ const std::array<std::string_view, kNumOutputColumns>& OutputColumnNames() {
       "roll_nonrolling_deg", "density_kgpm3", "pressure_pa", "temperature_k",
       "speed_of_sound_mps", "gravity_mps2", "aero_roll_rate_radps", "range_longitudinal_m",
       "range_latitudinal_m", "step_s", "north_m", "east_m", "up_m", "downrange_m",
-      "crossrange_m", "ground_range_m"};
+      "crossrange_m", "ground_range_m", "thrust_n", "mass_kg", "cg_station_m",
+      "inertia_x_kgm2", "inertia_y_kgm2", "inertia_z_kgm2"};
   return names;
 }
 
@@ -43,11 +44,11 @@ namespace {
 /// flow v, w passes the axis); below kMinAeroRollAngle the plane is set by round-off and the
 /// rate is undefined: NaN, not a number of 1e15.
 template <typename T>
-T AeroRollRate(const Model<T>& model, const FlightCondition<T>& fc, const AeroLoads<T>& loads,
+T AeroRollRate(const T& mass_kg, const FlightCondition<T>& fc, const AeroLoads<T>& loads,
                const StateVector<T>& y) {
   const Vec3<T>& va = fc.aero.v_air_B;
   const T cross2 = va.y() * va.y() + va.z() * va.z();
-  const Vec3<T> f_m = loads.force_B / model.mass.mass_kg;
+  const Vec3<T> f_m = loads.force_B / mass_kg;
   constexpr double kMinAeroRollAngle = 1e-8;  // rad: 1e8 times the round-off of v / V
   const double sin2_min = kMinAeroRollAngle * kMinAeroRollAngle * Value(va.squaredNorm());
   if (!(Value(cross2) > sin2_min)) return T(std::numeric_limits<double>::quiet_NaN());
@@ -73,6 +74,23 @@ void SetLaunchRelative(const Model<T>& model, const FlightCondition<T>& fc,
   (*row)[kColDownrange] = r.downrange_m;
   (*row)[kColCrossrange] = r.crossrange_m;
   (*row)[kColGroundRange] = r.ground_range_m;
+}
+
+/// Thrust and the mass properties at the sample.
+template <typename T>
+void SetMassColumns(const Model<T>& model, const T& t, const FlightCondition<T>& fc,
+                    OutputRow<T>* row) {
+  if (!model.powered()) {
+    (*row)[kColThrust] = (*row)[kColCgStation] = T(0.0);
+    (*row)[kColMass] = model.mass.mass_kg;
+    for (int i = 0; i < 3; ++i) (*row)[kColInertiaX + i] = model.mass.inertia_kgm2(i);
+    return;
+  }
+  const PropulsionState<T> ps = EvaluatePropulsion(model.propulsion, t, fc.air.pressure_pa);
+  (*row)[kColThrust] = ps.thrust_n;
+  (*row)[kColMass] = ps.mass_kg;
+  (*row)[kColCgStation] = ps.cg_station_m;
+  for (int i = 0; i < 3; ++i) (*row)[kColInertiaX + i] = ps.inertia_kgm2(i);
 }
 
 template <typename T>
@@ -129,7 +147,8 @@ OutputRow<T> CalcRow(const Model<T>& model, const TrajectorySample<T>& sample,
   T roll_nr_deg = roll_nr * deg;  // eq 11: 0 <= phi' < 360
   roll_nr_deg -= T(360.0 * std::floor(Value(roll_nr_deg) / 360.0));
   row[kColRollNonrolling] = roll_nr_deg;
-  row[kColAeroRollRate] = AeroRollRate(model, fc, loads, y);
+  SetMassColumns(model, sample.time_s, fc, &row);
+  row[kColAeroRollRate] = AeroRollRate(row[kColMass], fc, loads, y);
   // Eqs 29-32.
   T tau = fc.geodetic.longitude_rad;
   if (Value(tau) < 0.0) tau += T(2.0 * units::kPi);

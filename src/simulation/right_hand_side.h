@@ -11,6 +11,7 @@ namespace sixdof {
 /// The model state that switching events change.
 struct FlightPhase {
   AeroSwitch aero = AeroSwitch::kOn;  ///< report option c: off above the force-free altitude A_H
+  Constraint constraint = Constraint::kFree;  ///< on the launcher until rail exit (issue #13)
 };
 
 template <typename T>
@@ -22,7 +23,8 @@ class RightHandSide {
 
   StateVector<T> operator()(double t, const StateVector<T>& y) {
     ++*evaluations_;
-    return CalcTimeDerivatives<T>(model_, T(t), y, nullptr, nullptr, phase.aero);
+    return CalcTimeDerivatives<T>(model_, T(t), y, nullptr, nullptr, phase.aero,
+                                   phase.constraint);
   }
 
   const Model<T>& model() const { return model_; }

@@ -11,6 +11,13 @@
 
 namespace sixdof::testing {
 
+/// Whether `text` contains `part`, showing both when not.
+inline ::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << text << "\"\ndoes not contain\n\"" << part
+                                       << "\"";
+}
+
 /// The issues of the InputError `read` throws; a test failure when it does not throw.
 template <class F>
 std::vector<InputIssue> IssuesOf(F&& read) {

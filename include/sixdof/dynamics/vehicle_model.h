@@ -6,7 +6,9 @@
 #include "sixdof/environment/earth.h"
 #include "sixdof/environment/wind.h"
 #include "sixdof/vehicle/aero_model.h"
+#include "sixdof/dynamics/launcher.h"
 #include "sixdof/vehicle/mass_properties.h"
+#include "sixdof/vehicle/propulsion.h"
 
 namespace sixdof {
 
@@ -20,11 +22,18 @@ struct Model {
   EarthModel earth;
   AtmosphereModel atmosphere;
   WindModel wind;
-  MassProperties<T> mass;
+  MassProperties<T> mass;  ///< constant mass properties; unused when propulsion has motors
   AeroModel<T> aero;
+  Propulsion<T> propulsion;  ///< motors and the dry vehicle (issue #13); empty: unpowered
+  Launcher<T> launcher;      ///< absent (length 0): free flight from the start
   BodyAxes body_axes = BodyAxes::kRolling;
 
+  bool powered() const { return !propulsion.empty(); }
   double k() const { return body_axes == BodyAxes::kRolling ? 1.0 : 0.0; }
 };
+
+/// The mass properties at time t: the constant ones, or the powered vehicle's.
+template <typename T>
+MassProperties<T> MassPropertiesAt(const Model<T>& model, const T& t);
 
 }  // namespace sixdof

@@ -88,6 +88,13 @@ struct Codec<std::optional<std::string>> {
   static InputValue Get(const std::optional<std::string>& v) { return v ? InputValue(*v) : InputValue(); }
   static void Set(std::optional<std::string>& m, const InputValue& v) { m = std::get<std::string>(v); }
 };
+template <>
+struct Codec<std::optional<bool>> {
+  static constexpr ValueKind kKind = ValueKind::kBool;
+  static constexpr bool kOptional = true;
+  static InputValue Get(const std::optional<bool>& v) { return v ? InputValue(*v) : InputValue(); }
+  static void Set(std::optional<bool>& m, const InputValue& v) { m = std::get<bool>(v); }
+};
 template <class T, ValueKind kValueKind>
 struct PlainCodec {
   static constexpr ValueKind kKind = kValueKind;

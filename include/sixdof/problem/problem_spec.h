@@ -83,11 +83,64 @@ struct WindSpec {
 };
 
 /// [vehicle]: rigid body, principal axes along the body axes (the report's assumption).
+/// With [[motor]] tables: the vehicle without its motors' propellant (and cases, when given).
 struct VehicleSpec {
   double mass_kg = 0.0;
   double inertia_x_kgm2 = 0.0;  ///< axial, I_x
   double inertia_y_kgm2 = 0.0;  ///< transverse, I_y
   double inertia_z_kgm2 = 0.0;  ///< transverse, I_z
+  /// Body station of its centre of mass: stations are along the body x axis, positive toward
+  /// the nose, from a datum of the user's choice (motor positions use the same axis).
+  std::optional<double> cg_station_m;  ///< default 0 (optional: not written back unless set)
+  /// Body stations of the aft end and the nose: when given, every motor must lie between.
+  std::optional<double> aft_station_m;
+  std::optional<double> nose_station_m;
+};
+
+/// [[motor]]: a solid motor (vehicle/motor.h). The thrust curve is inline (time_s, thrust_n)
+/// or read from thrust_file (RASP .eng or CSV time_s,thrust_n; path relative to the problem
+/// file) into them.
+struct MotorSpec {
+  std::string name;
+  std::string thrust_file;  ///< input only: its points are written back inline
+  std::vector<double> time_s;    ///< from ignition, strictly increasing
+  std::vector<double> thrust_n;  ///< >= 0
+  double ignition_time_s = 0.0;
+  double thrust_scale = 1.0;
+  std::optional<double> propellant_mass_kg;  ///< default: the grains' mass
+  std::optional<double> exhaust_velocity_mps;  ///< default: total impulse / propellant mass
+  double nozzle_exit_area_m2 = 0.0;
+  bool vacuum_thrust = false;
+  double nozzle_station_m = 0.0;
+  std::optional<double> propellant_station_m;  ///< default: the nozzle station
+  double misalignment_y_deg = 0.0;
+  double misalignment_z_deg = 0.0;
+  double offset_y_m = 0.0;
+  double offset_z_m = 0.0;
+  double case_mass_kg = 0.0;
+  std::optional<double> case_station_m;  ///< default: the propellant station
+  double case_inertia_axial_kgm2 = 0.0;
+  double case_inertia_transverse_kgm2 = 0.0;
+  int grain_count = 0;  ///< 0: the propellant is a point mass
+  double grain_density_kgpm3 = 0.0;
+  double grain_outer_radius_m = 0.0;
+  double grain_inner_radius_m = 0.0;
+  double grain_height_m = 0.0;
+  double grain_separation_m = 0.0;
+  bool grain_radial_only = false;
+  int line = 0;  ///< of its [[motor]] header (messages); not written back
+};
+
+/// [launcher]: a rail or tube (dynamics/launcher.h); no length_m: none. Every key is optional,
+/// so that a problem without a launcher writes no [launcher] section back.
+struct LauncherSpec {
+  std::optional<double> length_m;       ///< the vehicle's travel until its aft guide leaves it
+  std::optional<double> elevation_deg;  ///< of the launcher's axis above the local horizontal
+  std::optional<double> azimuth_deg;    ///< clockwise from north; default 0
+  std::optional<double> friction_coefficient;  ///< default 0
+  std::optional<bool> allow_roll;              ///< default false
+
+  bool present() const { return length_m.has_value(); }
 };
 
 /// [aero] model = "constant": constant coefficients, enough for the NESC cases;
@@ -126,6 +179,9 @@ struct AeroSpec {
   std::string damping_rates = "inertial";
   /// Below this airspeed the damping normalization uses this value (NESC DAVE-ML: 0.5 ft/s).
   double minimum_airspeed_mps = 0.1524;
+  /// Body station of the moment reference point of the coefficients; absent: the CG (as the
+  /// report). With motors the CG moves and the moment is transferred to it.
+  std::optional<double> moment_reference_station_m;
 };
 
 /// [initial]
@@ -216,6 +272,8 @@ struct ProblemSpec {
   AtmosphereSpec atmosphere;
   WindSpec wind;
   VehicleSpec vehicle;
+  std::vector<MotorSpec> motors;  ///< [[motor]]
+  LauncherSpec launcher;
   AeroSpec aero;
   InitialSpec initial;
   DynamicsSpec dynamics;

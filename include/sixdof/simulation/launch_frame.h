@@ -7,7 +7,8 @@
 //                  core/notation.h at launch) and its velocity azimuth A0 (relative to the
 //                  Earth, clockwise from north; 0, north, when the first sample's
 //                  horizontal speed is below 1e-6 m/s: a drop or a vertical launch, whose
-//                  azimuth_deg column shows the direction of round-off)
+//                  azimuth_deg column shows the direction of round-off); on a launcher
+//                  (dynamics/launcher.h) the launcher's azimuth
 //   north, east, up   the Earth-fixed displacement p_E - p_E0 in the launch point's local
 //                  north/east/up axes: (n, e, -d) with (n, e, d) = R_EN0^T (p_E - p_E0) (m).
 //                  Fixed to the Earth (it rotates with it); a point at the launch height

@@ -24,6 +24,11 @@
 //   ground_range_m             great-circle distance from the launch latitude/longitude on the
 //                              sphere of radius a (semi-major axis), as study metrics' range_m
 // They come after step_s, so that the earlier columns keep their numbers.
+//
+// Powered-flight columns (issue #13), written by default only for a problem with motors:
+// thrust_n (the motors' thrust magnitudes summed), mass_kg, cg_station_m (body station of
+// the centre of mass), inertia_x/y/z_kgm2 (about the CG); without motors the constant mass
+// properties and cg_station_m = 0. force_body_* and moment_body_* stay the aerodynamic loads.
 
 #include <array>
 #include <string_view>
@@ -48,8 +53,12 @@ enum OutputColumn : int {
   kColRollNonrolling, kColDensity, kColPressure, kColTemperature, kColSpeedOfSound,
   kColGravity, kColAeroRollRate, kColRangeLongitudinal, kColRangeLatitudinal, kColStep,
   kColLaunchNorth, kColLaunchEast, kColLaunchUp, kColDownrange, kColCrossrange, kColGroundRange,
+  kColThrust, kColMass, kColCgStation, kColInertiaX, kColInertiaY, kColInertiaZ,
   kNumOutputColumns
 };
+
+/// The columns a problem without motors writes by default (those before kColThrust).
+inline constexpr int kNumUnpoweredOutputColumns = kColThrust;
 
 /// Column names in OutputColumn order (snake_case with unit suffix).
 const std::array<std::string_view, kNumOutputColumns>& OutputColumnNames();

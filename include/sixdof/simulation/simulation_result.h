@@ -44,6 +44,15 @@ struct TrajectorySample {
   double step_s;  ///< the integration step in use when the sample was taken
 };
 
+/// A switching event of the run (a powered vehicle's ignition, burnout, rail exit, apogee):
+/// where the driver cut the step for it.
+template <typename T>
+struct EventRecord {
+  std::string name;  ///< "rail_exit", "ignition_1", "burnout_1", "apogee"
+  double time_s;
+  StateVector<T> state;
+};
+
 template <typename T>
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::kCompleted;
@@ -51,6 +60,7 @@ struct SimulationResult {
   std::string message;  ///< human-readable detail of the status
   std::vector<TrajectorySample<T>> samples;  ///< first = initial, last = final state
   IntegratorStats stats;
+  std::vector<EventRecord<T>> events;  ///< in time order
 
   bool ok() const { return status == SimulationStatus::kCompleted; }
   const TrajectorySample<T>& final_sample() const { return samples.back(); }

@@ -16,16 +16,14 @@
 #include "sixdof/core/error.h"
 #include "sixdof/core/scalar.h"
 #include "sixdof/math/linear_table_1d.h"
+#include "support/input_messages.h"
 
 namespace sixdof {
 namespace {
 
-constexpr double kExact = 1e-12;  // round-off level for O(1) data
+using testing::Contains;
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
-}
+constexpr double kExact = 1e-12;  // round-off level for O(1) data
 
 /// Values of f on the grid, last axis fastest.
 std::vector<double> Tabulate(const std::vector<std::vector<double>>& axes,

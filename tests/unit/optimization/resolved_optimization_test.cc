@@ -91,7 +91,7 @@ TEST(InlineBase, IssuesKeepTheLinesOfTheFileAndNameTheKeysAsWritten) {
   EXPECT_EQ(Messages(text),
             "dir/opt.toml:10: base.aero.drag_coeficient = 0.1: expected one of: model, "
             "fin_cant_deg, cxdelta2_per_rad2, asymmetry_a_deg, asymmetry_b_deg, roll_symmetry_deg, "
-            "force_free_above_m, reference_area_m2, reference_length_m, "
+            "force_free_above_m, moment_reference_station_m, reference_area_m2, reference_length_m, "
             "roll_reference_length_m, pitch_reference_length_m, yaw_reference_length_m, "
             "drag_coefficient, axial_force_coefficient, normal_force_slope_per_rad, "
             "pitching_moment_slope_per_rad, roll_moment_coefficient, roll_damping_per_rad, "
@@ -120,7 +120,8 @@ TEST(InlineBase, SetEntriesApplyToTheBaseAndAreNamedAsSet) {
             "--set vehicle.mass_kg = -2.0: expected > 0 (kg)\n");
   EXPECT_EQ(Messages(kInline, {"vehicle.mas_kg=2"}),
             "--set vehicle.mas_kg = 2: expected one of: mass_kg, inertia_x_kgm2, "
-            "inertia_y_kgm2, inertia_z_kgm2; did you mean vehicle.mass_kg?\n");
+            "inertia_y_kgm2, inertia_z_kgm2, cg_station_m, aft_station_m, nose_station_m; did you "
+            "mean vehicle.mass_kg?\n");
 }
 
 TEST(OptimizationFile, UnknownKeysInArrayItemsAndSolverOptions) {

@@ -14,17 +14,14 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/problem/problem_schema.h"
+#include "support/input_messages.h"
 
 namespace sixdof {
 namespace {
 
-/// Passes when `text` contains `part`.
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "\"" << text << "\"\ndoes not contain\n\"" << part << "\"";
-}
+using testing::Contains;
 
+/// Passes when `text` contains `part`.
 // Line numbers matter: the tests below check them.
 constexpr const char* kMinimal =
     "[vehicle]\n"                 // 1
@@ -139,7 +136,8 @@ TEST(LoadProblem, UnknownKeyListsTheSectionAndSuggestsTheNearest) {
       OnlyIssue(Replace(kMinimal, "mass_kg = 14.59", "mas_kg = 14.59"), {"vehicle.mass_kg=14.59"});
   EXPECT_EQ(issue.Format(),
             "case.toml:2: vehicle.mas_kg = 14.59: expected one of: mass_kg, inertia_x_kgm2, "
-            "inertia_y_kgm2, inertia_z_kgm2; did you mean vehicle.mass_kg?");
+            "inertia_y_kgm2, inertia_z_kgm2, cg_station_m, aft_station_m, nose_station_m; did "
+            "you mean vehicle.mass_kg?");
 }
 
 TEST(LoadProblem, UnknownKeySuggestsTranspositionsAndTruncations) {
@@ -168,8 +166,9 @@ TEST(LoadProblem, UnknownSectionListsSectionsAndSuggestsTheNearest) {
   EXPECT_EQ(issue.key_path, "atmosphre");
   EXPECT_EQ(issue.Format(),
             "case.toml:10: atmosphre = [atmosphre]: expected a section: one of [problem], "
-            "[earth], [atmosphere], [wind], [vehicle], [aero], [initial], [dynamics], "
-            "[integrator], [output], [termination], [analysis]; did you mean [atmosphere]?");
+            "[earth], [atmosphere], [wind], [vehicle], [launcher], [aero], [initial], "
+            "[dynamics], [integrator], [output], [termination], [analysis], [[motor]]; did you "
+            "mean [atmosphere]?");
 }
 
 TEST(LoadProblem, TopLevelKeySuggestsItsSection) {
@@ -362,7 +361,8 @@ TEST(LoadProblemSet, UnknownKey) {
   EXPECT_EQ(issue.key_path, "--set vehicle.mas_kg");
   EXPECT_EQ(issue.Format(),
             "--set vehicle.mas_kg = 3: expected one of: mass_kg, inertia_x_kgm2, inertia_y_kgm2, "
-            "inertia_z_kgm2; did you mean vehicle.mass_kg?");
+            "inertia_z_kgm2, cg_station_m, aft_station_m, nose_station_m; did you mean "
+            "vehicle.mass_kg?");
   EXPECT_TRUE(Contains(OnlyIssue(kMinimal, {"vehicel.mass_kg=3"}).Format(),
                        "did you mean vehicle.mass_kg?"));
   EXPECT_TRUE(Contains(OnlyIssue(kMinimal, {"mass_kg=3"}).Format(),
@@ -447,9 +447,9 @@ TEST(ProblemSchema, PathsAreUniqueAndGroupedBySectionInSpecOrder) {
     EXPECT_EQ(FindKey(key.path), &key);
   }
   EXPECT_EQ(ProblemSections(), (std::vector<std::string_view>{
-                                   "problem", "earth", "atmosphere", "wind", "vehicle", "aero",
-                                   "initial", "dynamics", "integrator", "output", "termination",
-                                   "analysis"}));
+                                   "problem", "earth", "atmosphere", "wind", "vehicle",
+                                   "launcher", "aero", "initial", "dynamics", "integrator",
+                                   "output", "termination", "analysis"}));
   EXPECT_EQ(FindKey("vehicle.nothing"), nullptr);
 }
 

@@ -16,36 +16,18 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/math/table.h"
+#include "support/input_messages.h"
+#include "support/temp_dir.h"
 
 namespace sixdof {
 namespace {
 
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "\"" << text << "\"\ndoes not contain\n\"" << part
-                                       << "\"";
-}
+using testing::Contains;
 
-class TempDir {
+/// This file's temporary folder.
+class TempDir : public testing::TempDir {
  public:
-  TempDir() {
-    path_ = std::filesystem::temp_directory_path() /
-            ("sixdof_table_io_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::filesystem::path Write(const std::string& name, const std::string& text) const {
-    const auto file = path_ / name;
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
-  }
-
- private:
-  std::filesystem::path path_;
+  TempDir() : testing::TempDir("table_io") {}
 };
 
 // ----------------------------------------------------------------------------------------------

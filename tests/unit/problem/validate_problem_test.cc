@@ -11,9 +11,12 @@
 #include "sixdof/core/error.h"
 #include "sixdof/problem/load_problem.h"
 #include "sixdof/problem/problem_schema.h"
+#include "support/input_messages.h"
 
 namespace sixdof {
 namespace {
+
+using testing::Contains;
 
 // A valid problem; line numbers matter.
 constexpr const char* kValid =
@@ -28,12 +31,6 @@ constexpr const char* kValid =
     "[termination]\n"             // 9
     "time_s = 10\n";              // 10
 constexpr int kNextLine = 11;     // the first line of text appended to kValid
-
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "\"" << text << "\"\ndoes not contain\n\"" << part << "\"";
-}
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

@@ -67,7 +67,15 @@ TEST(WriteProblem, EverySectionInSpecOrderWithEveryKey) {
   std::size_t previous = 0;
   for (std::string_view section : ProblemSections()) {
     const auto at = text.find("\n[" + std::string(section) + "]\n");
-    ASSERT_NE(at, std::string::npos) << section;
+    if (at == std::string::npos) {
+      // Left out only when every key of the section is optional and unset ([launcher]).
+      for (const KeyInfo& key : ProblemKeys()) {
+        if (key.Section() != section) continue;
+        EXPECT_TRUE(key.optional && std::holds_alternative<std::monostate>(key.get(&spec)))
+            << section << " left out although " << key.path << " is written";
+      }
+      continue;
+    }
     EXPECT_GT(at, previous) << section;
     previous = at;
   }
@@ -171,9 +179,11 @@ ProblemSpec EveryKeySet() {
                     ? std::int64_t{std::numeric_limits<long>::max() - static_cast<long>(i)}
                     : std::int64_t{-7 - static_cast<int>(i)};
         break;
-      case ValueKind::kBool:
-        value = !std::get<bool>(current);
+      case ValueKind::kBool: {
+        const bool* old = std::get_if<bool>(&current);  // an optional bool may be unset
+        value = old == nullptr || !*old;
         break;
+      }
       case ValueKind::kString:
         value = key.rule.allowed.empty()
                     ? "quote \" backslash \\ tab \t newline \n unicode \u00e9 ctrl \x01 #"
