@@ -45,7 +45,7 @@ LinearAeroCoefficients<T> CalcLinearAeroCoefficients(const AeroModel<T>& model, 
     out.magnus_slope = T(0.0);
     out.roll_damping = c.damping_per_rad(0);
     out.roll_driving = c.roll_moment_coefficient;
-    out.asymmetry_moment = T(0.0);
+    out.asymmetry_moment = abs(c.pitching_moment_coefficient);
   } else {
     const NolAero<T>& m = model.nol;
     const auto& c = m.coefficients;

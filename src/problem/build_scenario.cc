@@ -198,6 +198,10 @@ AeroModel<T> BuildAero(const AeroSpec& a, ScalarSource<T>& get) {
   c.pitching_moment_slope_per_rad =
       get("aero.pitching_moment_slope_per_rad", a.pitching_moment_slope_per_rad);
   c.roll_moment_coefficient = get("aero.roll_moment_coefficient", a.roll_moment_coefficient);
+  if (a.pitching_moment_coefficient) {
+    c.pitching_moment_coefficient =
+        get("aero.pitching_moment_coefficient", *a.pitching_moment_coefficient);
+  }
   c.damping_per_rad = Vec3<T>(get("aero.roll_damping_per_rad", a.roll_damping_per_rad),
                               get("aero.pitch_damping_per_rad", a.pitch_damping_per_rad),
                               get("aero.yaw_damping_per_rad", a.yaw_damping_per_rad));

@@ -28,7 +28,7 @@ bool ReferenceLengthUsed(const ProblemSpec& spec) {
   const AeroSpec& a = spec.aero;
   return ((a.roll_damping_per_rad != 0.0 || a.roll_moment_coefficient != 0.0) &&
           !a.roll_reference_length_m) ||
-         (a.pitching_moment_slope_per_rad != 0.0 &&
+         ((a.pitching_moment_slope_per_rad != 0.0 || a.pitching_moment_coefficient.value_or(0.0) != 0.0) &&
           (!a.pitch_reference_length_m || !a.yaw_reference_length_m)) ||
          (a.pitch_damping_per_rad != 0.0 && !a.pitch_reference_length_m) ||
          (a.yaw_damping_per_rad != 0.0 && !a.yaw_reference_length_m);
@@ -152,6 +152,9 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
       SIXDOF_KEY(aero, pitching_moment_slope_per_rad, "1/rad",
                  "C_m_alpha: M_y = q S l_y C_m_alpha w/V_A, M_z = -q S l_z C_m_alpha v/V_A"),
       SIXDOF_KEY(aero, roll_moment_coefficient, "", "C_l0: constant rolling moment coefficient"),
+      SIXDOF_KEY(aero, pitching_moment_coefficient, "",
+                 "constant: C_m0, a pitching moment fixed in the body's x-z plane (a "
+                 "configurational asymmetry)", {}, {}, "0"),
       SIXDOF_KEY(aero, roll_damping_per_rad, "1/rad", "C_lp, per unit p l_x / (2 V_A)"),
       SIXDOF_KEY(aero, pitch_damping_per_rad, "1/rad", "C_mq, per unit q l_y / (2 V_A)"),
       SIXDOF_KEY(aero, yaw_damping_per_rad, "1/rad", "C_nr, per unit r l_z / (2 V_A)"),

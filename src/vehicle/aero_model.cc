@@ -9,10 +9,11 @@ namespace {
 /// Constant coefficients, with (u, v, w) = V_A in body axes and V = |V_A|:
 ///   F   = q S [ -C_D (u, v, w)/V + C_X e_x - C_N_alpha (0, v, w)/V ]
 ///   M_x = q S l_x [ C_l0 + C_lp p l_x / (2V') ]
-///   M_y = q S l_y [ C_m_alpha w/V + C_mq q l_y / (2V') ]
-///   M_z = q S l_z [ -C_m_alpha v/V + C_nr r l_z / (2V') ]
+///   M_y = q S l_y [ C_m_alpha w/V + C_mq q l_y / (2V') + C_m0 cos phi' ]
+///   M_z = q S l_z [ -C_m_alpha v/V + C_nr r l_z / (2V') + C_m0 sin phi' ]
 /// V' = max(V, minimum airspeed) normalizes the rates; (v, w)/V are sin(alpha_bar) resolved
-/// in the crossflow plane (alpha and beta for small angles).
+/// in the crossflow plane (alpha and beta for small angles); C_m0 is fixed in the body's x-z
+/// plane, phi' = 0 in the rolling frame.
 template <typename T>
 AeroLoads<T> CalcConstantLoads(const ConstantAero<T>& c, const AeroInput<T>& in) {
   AeroLoads<T> loads;
@@ -27,6 +28,13 @@ AeroLoads<T> CalcConstantLoads(const ConstantAero<T>& c, const AeroInput<T>& in)
   }
   loads.force_B.x() += qs * c.axial_force_coefficient;
   loads.moment_B.x() = qs * c.reference_length_m(0) * c.roll_moment_coefficient;
+  if (Value(c.pitching_moment_coefficient) != 0.0) {
+    using std::cos;
+    using std::sin;
+    const T& roll = in.roll_nonrolling_rad;
+    loads.moment_B.y() += qs * c.reference_length_m(1) * c.pitching_moment_coefficient * cos(roll);
+    loads.moment_B.z() += qs * c.reference_length_m(2) * c.pitching_moment_coefficient * sin(roll);
+  }
   const T v = Value(in.airspeed_mps) > c.minimum_airspeed_mps ? in.airspeed_mps
                                                               : T(c.minimum_airspeed_mps);
   const Vec3<T>& w = c.damping_rates == DampingRates::kInertial ? in.w_B : in.w_air_B;

@@ -171,6 +171,7 @@ struct AeroSpec {
   /// C_m_alpha v/V_A (negative: statically stable).
   double pitching_moment_slope_per_rad = 0.0;
   double roll_moment_coefficient = 0.0;   ///< C_l0: constant rolling moment (e.g. C_l_delta delta)
+  std::optional<double> pitching_moment_coefficient;  ///< C_m0: body-fixed (asymmetry); unset 0
   double roll_damping_per_rad = 0.0;      ///< C_lp, per unit p l_x / (2 V_A)
   double pitch_damping_per_rad = 0.0;     ///< C_mq, per unit q l_y / (2 V_A)
   double yaw_damping_per_rad = 0.0;       ///< C_nr, per unit r l_z / (2 V_A)

@@ -54,6 +54,9 @@ struct ConstantAero {
   T normal_force_slope_per_rad = T(0.0);     ///< C_N_alpha
   T pitching_moment_slope_per_rad = T(0.0);  ///< C_m_alpha
   T roll_moment_coefficient = T(0.0);        ///< C_l0
+  /// C_m0: a pitching moment fixed in the body (a configurational asymmetry), in the
+  /// body's x-z plane (rotated by phi' into the non-rolling frame).
+  T pitching_moment_coefficient = T(0.0);
   Vec3<T> damping_per_rad = Vec3<T>::Zero();     ///< C_lp, C_mq, C_nr
   DampingRates damping_rates = DampingRates::kInertial;
   double minimum_airspeed_mps = 0.1524;
