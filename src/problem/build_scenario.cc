@@ -211,10 +211,10 @@ AeroModel<T> BuildAero(const AeroSpec& a, ScalarSource<T>& get) {
   return aero;
 }
 
-/// Motor k of the problem: "motor[k].<key>" paths may carry derivatives.
+/// Motor k (0-based) of the problem: its "motor[k+1].<key>" paths may carry derivatives.
 template <typename T>
 Motor<T> BuildMotor(const MotorSpec& m, std::size_t k, ScalarSource<T>& get) {
-  const std::string prefix = "motor[" + std::to_string(k) + "].";
+  const std::string prefix = "motor[" + std::to_string(k + 1) + "].";
   const auto g = [&](const char* key, double value) { return get(prefix + key, value); };
   Motor<T> motor;
   motor.curve = {m.time_s, m.thrust_n};

@@ -39,8 +39,9 @@ class ProblemReader {
   void ApplyOverride(std::string_view entry) {
     const std::optional<SetEntry> split = SplitSetEntry(entry, context_);
     if (!split) return;
-    if (FindKey(split->path) == nullptr && IsTableScalarPath(split->path)) {
-      ApplyTableOverride(*split);
+    if (FindKey(split->path) == nullptr &&
+        (IsTableScalarPath(split->path) || split->path.starts_with("motor["))) {
+      ApplyScalarOverride(*split);
     } else {
       ApplySetValue(ProblemSchema(), *split, &spec_, scope_);
     }
@@ -58,8 +59,9 @@ class ProblemReader {
   }
 
  private:
-  /// --set of "<table>.scale", "<table>.constant" or "<table>.values[k]".
-  void ApplyTableOverride(const SetEntry& entry) {
+  /// --set of "<table>.scale", "<table>.constant", "<table>.values[k]" or a numeric key of
+  /// a [[motor]] of the file, "motor[k].<key>" (k from 1).
+  void ApplyScalarOverride(const SetEntry& entry) {
     char* end = nullptr;
     const double value = std::strtod(entry.raw.c_str(), &end);
     if (entry.raw.empty() || end != entry.raw.c_str() + entry.raw.size()) {
@@ -67,7 +69,7 @@ class ProblemReader {
       return;
     }
     try {
-      SetTableScalar(spec_, entry.path, value);
+      SetScalar(spec_, entry.path, value);
     } catch (const InputError& error) {
       AddOverrideIssue(entry, error.issues().front().expected);
     }

@@ -49,6 +49,11 @@ void FinishCurve(M& m, ReadScope& scope) {
                 "time_s and thrust_n");
     return;
   }
+  // A list its own check refused was left empty (and reported): nothing more to say.
+  if ((scope.Given("time_s") && m.time_s.empty()) ||
+      (scope.Given("thrust_n") && m.thrust_n.empty())) {
+    return;
+  }
   if (m.time_s.size() != m.thrust_n.size()) {
     scope.Issue("thrust_n", "one thrust per time (" + std::to_string(m.time_s.size()) + ")");
     return;

@@ -55,7 +55,8 @@ std::optional<std::pair<const KeyInfo*, std::size_t>> ListElement(std::string_vi
   return std::pair{key, k};
 }
 
-/// "motor[k].<key>" of a numeric [[motor]] key: the key and k (k not checked).
+/// "motor[k].<key>" of a numeric [[motor]] key (k from 1, as the reader names the tables):
+/// the key and k (k not checked).
 std::optional<std::pair<const SchemaKey*, std::size_t>> MotorElement(std::string_view path) {
   constexpr std::string_view kPrefix = "motor[";
   if (!path.starts_with(kPrefix)) return std::nullopt;
@@ -74,12 +75,12 @@ std::optional<std::pair<const SchemaKey*, std::size_t>> MotorElement(std::string
 /// The motor of a MotorElement path, checked to exist.
 template <class Spec>
 auto& MotorOf(Spec& spec, std::string_view path, std::size_t k, const std::string& value_text) {
-  if (k >= spec.motors.size()) {
+  if (k < 1 || k > spec.motors.size()) {
     ThrowScalarPathError(path, value_text,
                          "a [[motor]] of the problem, which has " +
-                             std::to_string(spec.motors.size()) + " (indices from 0)");
+                             std::to_string(spec.motors.size()) + " (numbered from 1)");
   }
-  return spec.motors[k];
+  return spec.motors[k - 1];
 }
 
 /// The list of a list-element path, its element checked to exist.

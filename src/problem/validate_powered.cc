@@ -16,7 +16,7 @@ void CheckMotorInBody(const ProblemSpec& spec, std::size_t k, const FailFunction
   const VehicleSpec& v = spec.vehicle;
   if (!v.aft_station_m || !v.nose_station_m) return;
   const MotorSpec& m = spec.motors[k];
-  const std::string prefix = "motor[" + std::to_string(k) + "].";
+  const std::string prefix = "motor[" + std::to_string(k + 1) + "].";  // as the reader names it
   const std::string body = "a station within the body, from vehicle.aft_station_m = " +
                            FormatDouble(*v.aft_station_m) + " to vehicle.nose_station_m = " +
                            FormatDouble(*v.nose_station_m) + " m";

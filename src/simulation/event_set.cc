@@ -46,6 +46,7 @@ std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model) {
   }
   if (model.powered() || model.launcher.present()) {
     once({EventQuantity::kVerticalSpeed, 0.0, true}, none, "apogee");
+    events.back().arm_above = 1e-6;  // m/s
   }
   return events;
 }
@@ -72,7 +73,7 @@ template <typename T>
 bool EventSet<T>::Start(double t, const StateVector<T>& y, FlightPhase* phase) {
   for (TerminalEventState& e : terminal_) e.g_end = Evaluate(e.event.g, t, y);
   for (SwitchingEvent& e : switching_) {
-    e.g_positive = Evaluate(e.g, t, y) > 0.0;
+    e.g_positive = Evaluate(e.g, t, y) > (e.once ? e.arm_above : 0.0);
     e.action(e.g_positive, phase);
   }
   return !switching_.empty();
@@ -114,7 +115,7 @@ void EventSet<T>::EndStep(double t, const StateVector<T>& y) {
     e.g_end = Evaluate(e.event.g, t, y);
   }
   for (SwitchingEvent& e : switching_) {
-    if (e.once && !e.fired && !e.g_positive) e.g_positive = Evaluate(e.g, t, y) > 0.0;
+    if (e.once && !e.fired && !e.g_positive) e.g_positive = Evaluate(e.g, t, y) > e.arm_above;
   }
 }
 

@@ -39,6 +39,9 @@ struct SwitchingEvent {
   /// without cutting the step (apogee: the vertical speed rises from 0 on the launcher).
   bool once = false;
   bool fired = false;
+  /// A once-event below zero is armed when g rises above this (apogee: 1e-6 m/s, so that the
+  /// round-off of a vehicle held on its launcher, ~1e-17 m/s, does not arm it).
+  double arm_above = 0.0;
 };
 
 /// A terminal event and its g at the start and the end of the current step.

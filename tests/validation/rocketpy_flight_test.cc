@@ -159,7 +159,7 @@ TEST(RocketPyFlight, ApogeeDerivativesMatchCentralDifferences) {
   // The inertial position is 6.4e6 m: at the case's 1e-10 the runs' differences over a
   // central difference's 2h would swamp it; 1e-13 leaves 1e-6 m at the apogee.
   spec.integrator.relative_tolerance = spec.integrator.absolute_tolerance = 1e-13;
-  const std::string paths[] = {"motor[0].propellant_mass_kg", "motor[0].thrust_scale"};
+  const std::string paths[] = {"motor[1].propellant_mass_kg", "motor[1].thrust_scale"};
   ParameterSeeds<Jet> seeds;
   for (int i = 0; i < 2; ++i) {
     Jet x(*GetScalar(spec, paths[i]));
