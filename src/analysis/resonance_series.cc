@@ -50,19 +50,10 @@ ResonanceRow CalcResonanceRow(const Model<double>& model, const TrajectorySample
   const double deg = units::kRadToDeg;
   const FlightCondition<double> fc =
       CalcFlightCondition(model, sample.time_s, sample.state, ConditionDetail::kFull);
-  LinearAeroCoefficients<double> aero = CalcLinearAeroCoefficients(model.aero, fc.aero.mach);
   // A powered vehicle: the instantaneous mass properties, and the static moment about the
-  // moving CG (C_m_alpha,cg = C_m_alpha,ref + C_N_alpha (x_ref - x_cg) / d).
+  // moving CG.
+  const LinearAeroCoefficients<double> aero = CalcLinearAeroAtCg(model, fc.aero.mach, sample.time_s);
   const MassProperties<double> mass = MassPropertiesAt(model, sample.time_s);
-  if (model.propulsion.moment_reference_station_m && model.powered()) {
-    const double cg = EvaluatePropulsion(model.propulsion, sample.time_s, 0.0).cg_station_m;
-    aero.pitching_moment_slope += aero.normal_force_slope *
-                                  (*model.propulsion.moment_reference_station_m - cg) /
-                                  aero.reference_length_m;
-    if (aero.pitching_moment_slope != 0.0) {
-      aero.trim_angle_rad = std::abs(aero.asymmetry_moment / aero.pitching_moment_slope);
-    }
-  }
   const double spin = sample.state(state_index::kRates);
   const LinearTheory<double> th = CalcLinearTheory(
       aero, mass, LinearTheoryCondition<double>{fc.air.density_kgpm3, fc.aero.airspeed_mps, spin});

@@ -15,7 +15,7 @@ PropulsionState<T> MassStateAt(const Model<T>& model, const T& t, const T& press
   const T zero = T(0.0) * model.mass.mass_kg;
   s.mass_kg = model.mass.mass_kg;
   s.mass_rate_kgps = zero;
-  s.cg_station_m = zero;
+  s.cg_station_m = model.propulsion.dry_station_m;
   s.inertia_kgm2 = model.mass.inertia_kgm2;
   s.inertia_rate_kgm2ps = s.jet_damping_kgm2ps = s.thrust_force_B = s.thrust_moment_B =
       Vec3<T>::Constant(zero);

@@ -128,7 +128,7 @@ void DesignProblem::CheckTrimAngle(const std::vector<double>& x0, std::vector<In
   if (!needs_trim) return;
   const Scenario<double> s = evaluator_.ScenarioAt(x0);
   const FlightCondition<double> fc = CalcFlightCondition(s.model, s.initial_time_s, s.initial_state);
-  const double trim = CalcLinearAeroCoefficients(s.model.aero, fc.aero.mach).trim_angle_rad;
+  const double trim = CalcLinearAeroAtCg(s.model, fc.aero.mach, s.initial_time_s).trim_angle_rad;
   if (!(trim > 0.0) || !std::isfinite(trim)) {
     issues->push_back({spec_.source_file, "resonance_amplification", trim_line, "",
                        "a base problem with a configurational asymmetry (aero.model = \"nol\", "

@@ -257,10 +257,12 @@ Propulsion<T> BuildPropulsion(const ProblemSpec& spec, const MassProperties<T>& 
     p.moment_reference_station_m =
         get("aero.moment_reference_station_m", *spec.aero.moment_reference_station_m);
   }
+  if (spec.vehicle.cg_station_m || !spec.motors.empty()) {  // also an unpowered vehicle's CG
+    p.dry_station_m = get("vehicle.cg_station_m", spec.vehicle.cg_station_m.value_or(0.0));
+  }
   if (spec.motors.empty()) return p;
   p.dry_mass_kg = dry.mass_kg;
   p.dry_inertia_kgm2 = dry.inertia_kgm2;
-  p.dry_station_m = get("vehicle.cg_station_m", spec.vehicle.cg_station_m.value_or(0.0));
   for (std::size_t k = 0; k < spec.motors.size(); ++k) {
     p.motors.push_back(BuildMotor(spec.motors[k], k, get));
   }
@@ -329,8 +331,12 @@ Scenario<T> BuildScenario(const ProblemSpec& spec, const ParameterSeeds<T>& seed
   s.initial_time_s = T(spec.initial.time_s);
 
   const InitialSpec& in = spec.initial;
-  const Vec3<T> rates(get("initial.p_radps", in.p_radps), get("initial.q_radps", in.q_radps),
-                      get("initial.r_radps", in.r_radps));
+  // On a launcher only the roll rate is read (with allow_roll): q and r are the Earth's.
+  const bool launcher = spec.launcher.present();
+  const bool launch_roll = launcher && spec.launcher.allow_roll.value_or(false);
+  const Vec3<T> rates(launcher && !launch_roll ? T(0.0) : get("initial.p_radps", in.p_radps),
+                      launcher ? T(0.0) : get("initial.q_radps", in.q_radps),
+                      launcher ? T(0.0) : get("initial.r_radps", in.r_radps));
   if (in.type == "report") {
     ReportInitialConditions<T> ic;
     ic.altitude_m = get("initial.altitude_m", in.altitude_m);
@@ -365,7 +371,7 @@ Scenario<T> BuildScenario(const ProblemSpec& spec, const ParameterSeeds<T>& seed
       ic.yaw_rad = get("launcher.azimuth_deg", l.azimuth_deg.value_or(0.0)) * T(units::kDegToRad);
       ic.pitch_rad = get("launcher.elevation_deg", l.elevation_deg.value_or(90.0)) *
                      T(units::kDegToRad);
-      ic.rates_B = Vec3<T>(l.allow_roll.value_or(false) ? rates.x() : T(0.0), T(0.0), T(0.0));
+      ic.rates_B = rates;
       ic.rates_relative_to_earth = true;
     }
     s.initial_state = CalcGeodeticInitialState(s.model, ic, T(in.time_s));

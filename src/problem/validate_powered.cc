@@ -66,10 +66,12 @@ void CheckLauncher(const ProblemSpec& spec, const FailFunction& fail) {
                                    "initial.velocity_down_mps",  "initial.yaw_deg",
                                    "initial.pitch_deg",          "initial.q_radps",
                                    "initial.r_radps"};
+  // Non-zero values only: a resolved copy writes these keys back at 0 and must run again.
   for (const char* key : set_by_launcher) {
-    if (spec.source_lines.count(key) != 0) {
-      fail(key, FormatDouble(GetScalar(spec, key).value_or(0.0)),
-           "left out with a [launcher]: the vehicle starts at rest along the launcher's "
+    const double value = GetScalar(spec, key).value_or(0.0);
+    if (value != 0.0) {
+      fail(key, FormatDouble(value),
+           "0 (left out) with a [launcher]: the vehicle starts at rest along the launcher's "
            "azimuth_deg and elevation_deg");
     }
   }

@@ -132,7 +132,7 @@ TEST(PoweredCliTest, LauncherWithAnInitialPitchIsRefused) {
   const std::string text = kProblem + "\n[initial]\npitch_deg = 80.0\n";
   ExpectRefused(dir.Write("launcher_pitch.toml", text),
                 {At("launcher_pitch.toml", text, "pitch_deg = 80.0"),
-                 "initial.pitch_deg = 80.0: expected left out with a [launcher]"});
+                 "initial.pitch_deg = 80.0: expected 0 (left out) with a [launcher]"});
 }
 
 TEST(PoweredCliTest, ThrustFileOutsideTheProblemFolderNeedsAllowOutsidePaths) {
@@ -202,6 +202,17 @@ TEST(PoweredCliTest, EventsComeInFlightOrderAndApogeeIsTheFlightsHighestPoint) {
   const std::vector<double>& h = t.Column("altitude_m");
   const std::size_t top = static_cast<std::size_t>(std::max_element(h.begin(), h.end()) - h.begin());
   EXPECT_NEAR(apogee, t.Column("time_s")[top], 0.1);
+}
+
+TEST(PoweredCliTest, TheResolvedCopyOfALauncherProblemRunsToTheSameTrajectory) {
+  const TempDir dir("powered_cli");
+  const CommandResult first = RunSixdof("run " + dir.Write("good.toml", kProblem).string() +
+                                        " --quiet --out " + dir.Path("a").string());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const CommandResult again = RunSixdof("run " + (dir.Path("a") / "problem.resolved.toml").string() +
+                                        " --quiet --out " + dir.Path("b").string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(ReadFile(dir.Path("a") / "trajectory.csv"), ReadFile(dir.Path("b") / "trajectory.csv"));
 }
 
 TEST(PoweredCliTest, SetReachesAMotorByItsNumber) {

@@ -12,6 +12,7 @@
 // alpha_bar at theta' = 0 (exact for the report's linear interpolation inside the first
 // alpha_bar cell).
 
+#include "sixdof/dynamics/vehicle_model.h"
 #include "sixdof/vehicle/aero_model.h"
 
 namespace sixdof {
@@ -34,5 +35,12 @@ struct LinearAeroCoefficients {
 
 template <typename T>
 LinearAeroCoefficients<T> CalcLinearAeroCoefficients(const AeroModel<T>& model, const T& mach);
+
+/// The same about the vehicle's CG at time t: with aero.moment_reference_station_m the
+/// static moment is transferred to the (moving) CG, C_m_alpha,cg = C_m_alpha,ref + C_N_alpha
+/// (x_ref - x_cg) / d, and the trim angle |C_m0 / C_m_alpha| follows it (issue #13). Without a
+/// reference station: CalcLinearAeroCoefficients.
+template <typename T>
+LinearAeroCoefficients<T> CalcLinearAeroAtCg(const Model<T>& model, const T& mach, const T& t);
 
 }  // namespace sixdof
