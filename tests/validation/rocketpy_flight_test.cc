@@ -113,6 +113,19 @@ void Compare(const std::string& name) {
   for (const std::string variant : {"released", "corrected"}) {
     SCOPED_TRACE(name + " against RocketPy " + variant);
     const auto metric = [&](const char* key) { return CaseMetric(json, variant, key); };
+    // The deviations README's "Powered flight" table quotes.
+    const auto percent = [&](double ours, const char* key) {
+      return 100.0 * (ours / metric(key) - 1.0);
+    };
+    std::printf(
+        "[ rocketpy ] %s vs %s: rail exit speed %+.3f %%, time %+.3f %%; burnout height "
+        "%+.3f %%, speed %+.3f %%; apogee %+.3f %%, time %+.3f %%\n",
+        name.c_str(), variant.c_str(), percent(f.rail_exit[kColSpeedEarth], "rail_exit_speed_m_s"),
+        percent(f.rail_exit[kColTime], "rail_exit_time_s"),
+        percent(f.burnout[kColAltitude] - f.launch_altitude_m, "burnout_altitude_agl_m"),
+        percent(f.burnout[kColSpeedEarth], "burnout_speed_m_s"),
+        percent(f.apogee[kColAltitude] - f.launch_altitude_m, "apogee_agl_m"),
+        percent(f.apogee[kColTime], "apogee_time_s"));
     // Rail exit is 1-D (lift-free, equal in both variants): 0.5 % covers the atmosphere and
     // gravity models' differences at 0.3-0.5 s (measured: +0.16 % in speed, both cases).
     EXPECT_NEAR(f.rail_exit[kColSpeedEarth], metric("rail_exit_speed_m_s"),
