@@ -74,9 +74,9 @@ LinearAeroCoefficients<T> CalcLinearAeroAtCg(const Model<T>& model, const T& mac
   LinearAeroCoefficients<T> out = CalcLinearAeroCoefficients(model.aero, mach);
   const Propulsion<T>& p = model.propulsion;
   if (!p.moment_reference_station_m) return out;
-  const T cg = model.powered() ? EvaluatePropulsion(p, t, T(0.0)).cg_station_m : p.dry_station_m;
-  out.pitching_moment_slope +=
-      out.normal_force_slope * (*p.moment_reference_station_m - cg) / out.reference_length_m;
+  out.pitching_moment_slope += out.normal_force_slope *
+                               (*p.moment_reference_station_m - CgStationAt(model, t)) /
+                               out.reference_length_m;
   out.trim_angle_rad = Value(out.pitching_moment_slope) == 0.0
                            ? T(0.0)
                            : abs(out.asymmetry_moment / out.pitching_moment_slope);

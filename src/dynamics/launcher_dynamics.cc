@@ -8,13 +8,9 @@ template <typename T>
 T LauncherTravel(const Model<T>& model, const T& t, const StateVector<T>& y) {
   const Launcher<T>& launcher = model.launcher;
   const Vec3<T> p_E = model.earth.CalcR_IE(t).transpose() * PositionI(y);
-  T travel = launcher.direction_E.dot(p_E - launcher.origin_E);
-  if (model.powered()) {
-    // The CG moves within the body as propellant burns; the guides hold the body.
-    const T cg = EvaluatePropulsion(model.propulsion, t, T(0.0)).cg_station_m;
-    travel -= cg - launcher.initial_cg_station_m;
-  }
-  return travel;
+  // The CG moves within the body as propellant burns; the guides hold the body.
+  return launcher.direction_E.dot(p_E - launcher.origin_E) -
+         (CgStationAt(model, t) - launcher.initial_cg_station_m);
 }
 
 template <typename T>

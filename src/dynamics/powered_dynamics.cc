@@ -111,6 +111,14 @@ template StateVector<Jet> CalcPoweredDerivatives<Jet>(const Model<Jet>&, const J
 template double CalcLauncherDrive<double>(const Model<double>&, const double&,
                                           const StateVector<double>&);
 template Jet CalcLauncherDrive<Jet>(const Model<Jet>&, const Jet&, const StateVector<Jet>&);
+template <typename T>
+T CgStationAt(const Model<T>& model, const T& t) {
+  if (!model.powered()) return model.propulsion.dry_station_m;
+  return EvaluatePropulsion(model.propulsion, t, T(0.0)).cg_station_m;
+}
+
+template double CgStationAt<double>(const Model<double>&, const double&);
+template Jet CgStationAt<Jet>(const Model<Jet>&, const Jet&);
 template MassProperties<double> MassPropertiesAt<double>(const Model<double>&, const double&);
 template MassProperties<Jet> MassPropertiesAt<Jet>(const Model<Jet>&, const Jet&);
 

@@ -281,9 +281,7 @@ Launcher<T> BuildLauncher(const LauncherSpec& l, const Model<T>& model, const T&
   const Mat3<T> R_IE = model.earth.CalcR_IE(t0);
   launcher.direction_E = R_IE.transpose() * AttitudeR_IB(y0).col(0);  // the body axis
   launcher.origin_E = R_IE.transpose() * PositionI(y0);
-  if (model.powered()) {
-    launcher.initial_cg_station_m = EvaluatePropulsion(model.propulsion, t0, T(0.0)).cg_station_m;
-  }
+  launcher.initial_cg_station_m = CgStationAt(model, t0);
   return launcher;
 }
 

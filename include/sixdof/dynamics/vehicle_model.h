@@ -36,4 +36,8 @@ struct Model {
 template <typename T>
 MassProperties<T> MassPropertiesAt(const Model<T>& model, const T& t);
 
+/// The body station of the CG at time t: the dry vehicle's, or the powered vehicle's.
+template <typename T>
+T CgStationAt(const Model<T>& model, const T& t);
+
 }  // namespace sixdof
