@@ -40,30 +40,35 @@ X_FIN_ROOT_LE = 0.30          # station of the root leading edge (root TE at the
 # Barrowman normal force
 
 
+def fin_set(cr, ct, span, sweep, x_f):
+    """Barrowman fin term of N_FIN trapezoidal fins whose root leading edge is x_f aft of the
+    nose tip: isolated slope, body interference K_fb, slope and centre of pressure from the tip."""
+    l_m = math.hypot(sweep + ct / 2 - cr / 2, span)       # mid-chord line length
+    cna_f_alone = 4 * N_FIN * (span / D) ** 2 / (1 + math.sqrt(1 + (2 * l_m / (cr + ct)) ** 2))
+    k_fb = 1 + R / (span + R)                             # fin-body interference
+    xcp_f = (x_f + sweep * (cr + 2 * ct) / (3 * (cr + ct)) +
+             (cr + ct - cr * ct / (cr + ct)) / 6)
+    return dict(l_m=l_m, cna_f_alone=cna_f_alone, k_fb=k_fb, cna_f=k_fb * cna_f_alone,
+                xcp_f=xcp_f)
+
+
 def barrowman():
     # nose: C_Na = 2 /rad, centre of pressure 0.466 L_n aft of the tip (ogive)
     cna_n = 2.0
     xcp_n = 0.466 * L_NOSE                                # from the tip
-    # fins
-    l_m = math.hypot(SWEEP + CT / 2 - CR / 2, SPAN)       # mid-chord line length
-    cna_f_alone = 4 * N_FIN * (SPAN / D) ** 2 / (1 + math.sqrt(1 + (2 * l_m / (CR + CT)) ** 2))
-    k_fb = 1 + R / (SPAN + R)                             # fin-body interference
-    cna_f = k_fb * cna_f_alone
-    x_f = L_BODY - X_FIN_ROOT_LE                          # root LE from the tip
-    xcp_f = (x_f + SWEEP * (CR + 2 * CT) / (3 * (CR + CT)) +
-             (CR + CT - CR * CT / (CR + CT)) / 6)
-    cna = cna_n + cna_f
-    xcp = (cna_n * xcp_n + cna_f * xcp_f) / cna
-    return dict(cna_n=cna_n, xcp_n=xcp_n, l_m=l_m, cna_f_alone=cna_f_alone, k_fb=k_fb,
-                cna_f=cna_f, xcp_f=xcp_f, cna=cna, xcp=xcp)
+    f = fin_set(CR, CT, SPAN, SWEEP, L_BODY - X_FIN_ROOT_LE)
+    cna = cna_n + f["cna_f"]
+    xcp = (cna_n * xcp_n + f["cna_f"] * f["xcp_f"]) / cna
+    return dict(cna_n=cna_n, xcp_n=xcp_n, cna=cna, xcp=xcp, **f)
 
 
-def fin_strip(b):
+def fin_strip(b, cr=CR, ct=CT, span=SPAN):
     """Roll forcing per rad of cant and roll damping of the fins by strip theory.
 
     Each fin's lift-curve slope per unit area a0 = C_Na,fins(isolated, per fin in its own
-    plane) S_ref / A_fin; a chord c(r) at radius r in [R, R + span].
+    plane) S_ref / A_fin; a chord c(r) at radius r in [R, R + span]. b: their fin_set.
     """
+    CR, CT, SPAN = cr, ct, span  # noqa: N806 (the formulas below name the fin's geometry)
     a_fin = (CR + CT) / 2 * SPAN
     cna_one = b["cna_f_alone"] / (N_FIN / 2)             # one fin, normal to its own plane
     a0 = cna_one * S_REF / a_fin                          # per rad, per m^2 of fin
@@ -186,6 +191,11 @@ def mass_properties(mp, x_depth):
         d2 = sum(((k - (g["count"] - 1) / 2) * pitch) ** 2 for k in range(g["count"])) / g["count"]
         items.append((mp, PROPELLANT_STATION, mp * (g["r_o"] ** 2 + ri * ri) / 2,
                       mp * ((g["r_o"] ** 2 + ri * ri) / 4 + h * h / 12 + d2)))
+    return combine(items)
+
+
+def combine(items):
+    """Mass, CG station, I_x and I_t about the CG of (mass, station, own I_x, own I_t) items."""
     m = sum(i[0] for i in items)
     cg = sum(i[0] * i[1] for i in items) / m
     ix = sum(i[2] for i in items)
@@ -194,11 +204,7 @@ def mass_properties(mp, x_depth):
 
 
 def dry_vehicle():
-    m = sum(c[1] for c in COMPONENTS)
-    cg = sum(c[1] * c[2] for c in COMPONENTS) / m
-    ix = sum(c[3] for c in COMPONENTS)
-    it = sum(c[4] + c[1] * (c[2] - cg) ** 2 for c in COMPONENTS)
-    return m, cg, ix, it
+    return combine([(m, x, ia, it) for _, m, x, ia, it in COMPONENTS])
 
 
 def main():

@@ -46,7 +46,9 @@ const std::array<std::string_view, kNumResonanceColumns>& ResonanceColumnNames()
   return names;
 }
 
-ResonanceRow CalcResonanceRow(const Model<double>& model, const TrajectorySample<double>& sample) {
+ResonanceRow CalcResonanceRow(const Model<double>& vehicle,
+                              const TrajectorySample<double>& sample) {
+  const Model<double>& model = vehicle.Stage(sample.stage);  // the flying stage's
   const double deg = units::kRadToDeg;
   const FlightCondition<double> fc =
       CalcFlightCondition(model, sample.time_s, sample.state, ConditionDetail::kFull);

@@ -1,7 +1,5 @@
 #include "cli/fit_command.h"
 
-#include <glog/logging.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -74,9 +72,7 @@ void SetUpFitCommand(CLI::App& app, FitCommandOptions& options) {
 
 int RunFitCommand(const FitCommandOptions& options) {
   ApplyInputPolicy(options.input);
-  // Ceres reports through glog (e.g. "Terminating: Residual and Jacobian evaluation failed");
-  // everything it says is in the summary and fit.json, so its log lines are not repeated.
-  FLAGS_minloglevel = google::GLOG_FATAL;
+  // Ceres' glog lines are silenced by the back-end module (cli/backend_module.cc).
   FitSpec spec = LoadFitFile(options.fit_file);
   ApplyOverrides(options, &spec);
   if (!options.quiet) spec.options.log = [](const std::string& line) { std::cerr << line << "\n"; };

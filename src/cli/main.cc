@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,42 @@ bool UnknownSubcommand(const CLI::App& app, int argc, char** argv, int position,
   return true;
 }
 
+struct Subcommand {
+  std::string_view name;
+  std::function<void()> set_up;  ///< adds the subcommand and its options to the app
+  std::function<int()> run;      ///< after parsing: the exit code
+};
+
+struct CommandOptions {
+  sixdof::cli::RunCommandOptions run;
+  sixdof::cli::DeckOptions deck;
+  sixdof::cli::OptimizeOptions optimize;
+  sixdof::cli::PlotOptions plot;
+  sixdof::cli::FitCommandOptions fit;
+  sixdof::cli::MeasureOptions measure;
+  sixdof::cli::MonteCarloOptions montecarlo;
+  sixdof::cli::ExportOptions export_;
+};
+
+/// The subcommands in the order of `sixdof --help`.
+std::vector<Subcommand> Subcommands(CLI::App& app, CommandOptions& o) {
+  using namespace sixdof::cli;
+  return {
+      {"run", [&] { SetUpRunCommand(app, o.run); }, [&] { return RunRunCommand(o.run); }},
+      {"deck", [&] { SetUpDeckCommand(app, o.deck); }, [&] { return RunDeckCommand(o.deck); }},
+      {"optimize", [&] { SetUpOptimizeCommand(app, o.optimize); },
+       [&] { return RunOptimizeCommand(o.optimize); }},
+      {"plot", [&] { SetUpPlotCommand(app, o.plot); }, [&] { return RunPlotCommand(o.plot); }},
+      {"fit", [&] { SetUpFitCommand(app, o.fit); }, [&] { return RunFitCommand(o.fit); }},
+      {"measure", [&] { SetUpMeasureCommand(app, o.measure); },
+       [&] { return RunMeasureCommand(o.measure); }},
+      {"montecarlo", [&] { SetUpMonteCarloCommand(app, o.montecarlo); },
+       [&] { return RunMonteCarloCommand(o.montecarlo); }},
+      {"export", [&] { SetUpExportCommand(app, o.export_); },
+       [&] { return RunExportCommand(o.export_); }},
+  };
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,22 +91,17 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sixdof ") + SIXDOF_VERSION + " (git " + sixdof::GitDescription() + ")");
   app.require_subcommand(1);
 
-  RunCommandOptions run_options;
-  SetUpRunCommand(app, run_options);
-  DeckOptions deck_options;
-  SetUpDeckCommand(app, deck_options);
-  OptimizeOptions optimize_options;
-  SetUpOptimizeCommand(app, optimize_options);
-  PlotOptions plot_options;
-  SetUpPlotCommand(app, plot_options);
-  FitCommandOptions fit_options;
-  SetUpFitCommand(app, fit_options);
-  MeasureOptions measure_options;
-  SetUpMeasureCommand(app, measure_options);
-  MonteCarloOptions montecarlo_options;
-  SetUpMonteCarloCommand(app, montecarlo_options);
-  ExportOptions export_options;
-  SetUpExportCommand(app, export_options);
+  CommandOptions options;
+  const std::vector<Subcommand> subcommands = Subcommands(app, options);
+  // Only the subcommand named in argv[1] is set up when it is one (its options are most of
+  // the start-up's own work), none for --version, all of them for anything else (--help, a
+  // misspelling).
+  const std::string_view named = argc >= 2 ? argv[1] : "";
+  const bool known = std::any_of(subcommands.begin(), subcommands.end(),
+                                 [&](const Subcommand& s) { return s.name == named; });
+  for (const Subcommand& s : subcommands) {
+    if (named != "--version" && (!known || s.name == named)) s.set_up();
+  }
 
   // An unknown subcommand is named, with the nearest one (CLI11 would say "A subcommand is
   // required" for `sixdof simulate` or `sixdof export kmz`).
@@ -87,14 +119,11 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitInputError;
   }
   try {
-    if (app.got_subcommand("run")) return RunRunCommand(run_options);
-    if (app.got_subcommand("deck")) return RunDeckCommand(deck_options);
-    if (app.got_subcommand("optimize")) return RunOptimizeCommand(optimize_options);
-    if (app.got_subcommand("plot")) return RunPlotCommand(plot_options);
-    if (app.got_subcommand("fit")) return RunFitCommand(fit_options);
-    if (app.got_subcommand("measure")) return RunMeasureCommand(measure_options);
-    if (app.got_subcommand("montecarlo")) return RunMonteCarloCommand(montecarlo_options);
-    if (app.got_subcommand("export")) return RunExportCommand(export_options);
+    for (const CLI::App* sub : app.get_subcommands()) {  // the one parsed
+      for (const Subcommand& s : subcommands) {
+        if (s.name == sub->get_name()) return s.run();
+      }
+    }
   } catch (const sixdof::InputError& e) {
     std::cerr << "sixdof: input error:\n" << e.what() << "\n";
     return kExitInputError;

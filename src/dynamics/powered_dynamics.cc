@@ -117,6 +117,22 @@ T CgStationAt(const Model<T>& model, const T& t) {
   return EvaluatePropulsion(model.propulsion, t, T(0.0)).cg_station_m;
 }
 
+template <typename T>
+StateVector<T> SeparationState(const Model<T>& below, const Model<T>& above, const T& t,
+                               const StateVector<T>& y) {
+  const T shift = CgStationAt(above, t) - CgStationAt(below, t);
+  const Vec3<T> r_B(shift, T(0.0) * shift, T(0.0) * shift);
+  const Mat3<T> R_IB = AttitudeR_IB(y);
+  StateVector<T> out = y;
+  out.template segment<3>(state_index::kPosition) += R_IB * r_B;
+  out.template segment<3>(state_index::kVelocity) += R_IB * RatesB(y).cross(r_B);
+  return out;
+}
+
+template StateVector<double> SeparationState<double>(const Model<double>&, const Model<double>&,
+                                                     const double&, const StateVector<double>&);
+template StateVector<Jet> SeparationState<Jet>(const Model<Jet>&, const Model<Jet>&, const Jet&,
+                                               const StateVector<Jet>&);
 template double CgStationAt<double>(const Model<double>&, const double&);
 template Jet CgStationAt<Jet>(const Model<Jet>&, const Jet&);
 template MassProperties<double> MassPropertiesAt<double>(const Model<double>&, const double&);

@@ -33,4 +33,13 @@ StateVector<T> CalcPoweredDerivatives(const Model<T>& model, const T& t, const S
 template <typename T>
 T CalcLauncherDrive(const Model<T>& model, const T& t, const StateVector<T>& y);
 
+/// The state just after a stage separation at t (issue #13 item 4): the state refers to the
+/// centre of mass of what flies on, so it moves from the CG of `below` to that of `above`,
+/// r_B = (x_cg,above - x_cg,below) e_x, as a point of the rigid body: p_I += R_IB r_B,
+/// v_I += R_IB (w_B x r_B); attitude and rates are unchanged (a separation without impulse:
+/// no spring, no tip-off).
+template <typename T>
+StateVector<T> SeparationState(const Model<T>& below, const Model<T>& above, const T& t,
+                               const StateVector<T>& y);
+
 }  // namespace sixdof

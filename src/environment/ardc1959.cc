@@ -58,14 +58,12 @@ Layers MakeLayers() {
   return out;
 }
 
+// Built by the first call (thread-safe, C++11), not before main: a build at static
+// initialization saved nothing, since every call still passes the function-local static's guard.
 const Layers& GetLayers() {
   static const Layers layers = MakeLayers();
   return layers;
 }
-
-// Build during static initialization (a call from another translation unit's static
-// initializer still works: GetLayers() builds on first use).
-[[maybe_unused]] const bool kLayersBuilt = (static_cast<void>(GetLayers()), true);
 
 template <typename T>
 struct State {

@@ -14,6 +14,8 @@ AirProperties<T> AtmosphereModel::Calc(const T& altitude_m) const {
   if (kind == AtmosphereKind::kConstant) {
     air = {T(constant.density_kgpm3), T(constant.pressure_pa), T(constant.temperature_k),
            T(constant.speed_of_sound_mps)};
+  } else if (kind == AtmosphereKind::kSounding) {
+    air = sounding->Calc(altitude_m);
   } else if (kind == AtmosphereKind::kArdc1959) {
     air = CalcArdc1959(altitude_m);
   } else {
@@ -29,6 +31,7 @@ double AtmosphereModel::MinAltitudeM() const {
   switch (kind) {
     case AtmosphereKind::kConstant: return -std::numeric_limits<double>::infinity();
     case AtmosphereKind::kArdc1959: return kArdc1959MinAltitudeM;
+    case AtmosphereKind::kSounding: return sounding->MinAltitudeM();  // the lowest level
     case AtmosphereKind::kUs1976: break;
   }
   return kUs1976MinAltitudeM;
@@ -38,6 +41,7 @@ double AtmosphereModel::MaxAltitudeM() const {
   switch (kind) {
     case AtmosphereKind::kConstant: return std::numeric_limits<double>::infinity();
     case AtmosphereKind::kArdc1959: return kArdc1959MaxAltitudeM;  // 105 km' (its definition)
+    case AtmosphereKind::kSounding: break;  // US 1976 above the blending layer
     case AtmosphereKind::kUs1976: break;
   }
   return kUs1976MaxAltitudeM;

@@ -23,8 +23,14 @@ Vec3<T> WindModel::CalcVelocityNed(const T& altitude_m) const {
   using std::cos;
   using std::sin;
   if (empty()) return Vec3<T>::Zero();
-  const T a = first.Evaluate(altitude_m);
-  const T b = second.Evaluate(altitude_m);
+  T h = altitude_m;
+  if (hold_outside) {  // the end value (no derivative) outside the breakpoints
+    const std::vector<double>& x = first.breakpoints();
+    if (Value(h) < x.front()) h = T(x.front());
+    if (Value(h) > x.back()) h = T(x.back());
+  }
+  const T a = first.Evaluate(h);
+  const T b = second.Evaluate(h);
   if (!speed_azimuth) return Vec3<T>(a, b, T(0.0));
   // Blowing FROM azimuth A_W: the air moves toward A_W + 180 deg (report eq 16 adds
   // V_W cos A_W to the vehicle's north velocity relative to the Earth).

@@ -53,7 +53,8 @@ using Line = std::array<std::vector<double>, 5>;
 
 Line MakeLine(const Model<double>& model, const TrajectorySample<double>& sample) {
   const OutputRow<double> r = CalcOutputRow(model, sample);
-  const StateVector<double> d = CalcTimeDerivatives<double>(model, sample.time_s, sample.state);
+  const StateVector<double> d =
+      CalcTimeDerivatives<double>(model.Stage(sample.stage), sample.time_s, sample.state);
   const double t = sample.time_s;
   const double deg = 1.0;  // angles are already in degrees in the output row
   Line line;

@@ -1,5 +1,6 @@
 #pragma once
-// The solver adapters behind Optimize (optimization/optimize.h). Private to src/optimization.
+// The solver adapters behind Optimize (optimization/optimize.h). Private to src/optimization
+// and the sixdof command's back-end table (cli/backend_table.h), which loads them on first use.
 
 #include <functional>
 #include <string>

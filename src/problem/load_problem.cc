@@ -40,7 +40,8 @@ class ProblemReader {
     const std::optional<SetEntry> split = SplitSetEntry(entry, context_);
     if (!split) return;
     if (FindKey(split->path) == nullptr &&
-        (IsTableScalarPath(split->path) || split->path.starts_with("motor["))) {
+        (IsTableScalarPath(split->path) || split->path.starts_with("motor[") ||
+         split->path.starts_with("upper_stage["))) {
       ApplyScalarOverride(*split);
     } else {
       ApplySetValue(ProblemSchema(), *split, &spec_, scope_);
@@ -60,7 +61,8 @@ class ProblemReader {
 
  private:
   /// --set of "<table>.scale", "<table>.constant", "<table>.values[k]" or a numeric key of
-  /// a [[motor]] of the file, "motor[k].<key>" (k from 1).
+  /// a [[motor]] or an [[upper_stage]] of the file, "motor[k].<key>", "upper_stage[k].<path>"
+  /// (k from 1).
   void ApplyScalarOverride(const SetEntry& entry) {
     char* end = nullptr;
     const double value = std::strtod(entry.raw.c_str(), &end);

@@ -1,10 +1,11 @@
 #include "problem/motor_schema.h"
 
 #include <cmath>
+#include <filesystem>
 
+#include "problem/referenced_file.h"
 #include "sixdof/input/value_text.h"
 #include "sixdof/core/error.h"
-#include "sixdof/input/input_file.h"
 #include "sixdof/input/read_context.h"
 #include "sixdof/input/schema_builders.h"
 #include "sixdof/problem/motor_curve.h"
@@ -29,18 +30,11 @@ void FinishCurve(M& m, ReadScope& scope) {
       scope.Issue("thrust_file", "either thrust_file or inline time_s and thrust_n, not both");
       return;
     }
-    const ResolvedReference ref = ResolveInputReference(scope.context().file(), m.thrust_file);
-    if (ref.refused) {
-      scope.Issue("thrust_file", *ref.refused);
-      return;
-    }
-    try {
-      const ThrustCurveFile file = ReadThrustCurveFileWithHeader(ref.path, m.thrust_file);
+    ReadReferencedFile(scope, "thrust_file", m.thrust_file, [&](const std::filesystem::path& path) {
+      const ThrustCurveFile file = ReadThrustCurveFileWithHeader(path, m.thrust_file);
       m.time_s = file.curve.time_s;
       m.thrust_n = file.curve.thrust_n;
-    } catch (const InputError& e) {
-      for (const InputIssue& issue : e.issues()) scope.context().AddIssue(issue);
-    }
+    });
     return;
   }
   if (m.time_s.empty() && m.thrust_n.empty()) {
@@ -95,12 +89,10 @@ void FinishMotor(void* item, ReadScope& scope) {
   }
 }
 
-}  // namespace
-
-const Schema& MotorSchema() {
-  static const Schema schema = SchemaOf<M>(
-      "[[motor]] table",
-      {Key<&M::name>("name", "", "a name for messages and outputs"),
+/// The thrust curve, its timing and the propellant.
+std::vector<SchemaKey> ThrustKeys() {
+  return {
+       Key<&M::name>("name", "", "a name for messages and outputs"),
        Key<&M::thrust_file>("thrust_file", "",
                             "RASP .eng or CSV (time_s,thrust_n) thrust curve, relative to the "
                             "problem file; read into time_s and thrust_n")
@@ -109,16 +101,36 @@ const Schema& MotorSchema() {
            .Check({Finite(), AtLeast(0.0)}),
        Key<&M::thrust_n>("thrust_n", "N", "thrust at each time (linear between, 0 outside)")
            .Check({Finite(), AtLeast(0.0)}),
-       Key<&M::ignition_time_s>("ignition_time_s", "s", "time of ignition").Check({Finite()}),
+       Key<&M::ignition_time_s>("ignition_time_s", "s", "time of ignition")
+           .Check({Finite()}),
+       Key<&M::stage>("stage", "",
+                      "the stage it belongs to: 1 the first, k > 1 that of upper_stage[k-1]")
+           .Check({AtLeast(1.0), AtMost(100.0)})
+           .DefaultDoc("1"),
+       Key<&M::ignition_delay_s>("ignition_delay_s", "s",
+                                 "an upper stage's motor: ignition this long after the "
+                                 "separation that starts its stage")
+           .Check({Finite(), AtLeast(0.0)})
+           .DefaultDoc("0"),
        Key<&M::thrust_scale>("thrust_scale", "", "multiplies the thrust (a specific-impulse scale: the mass flow is the curve's)")
            .Check({Finite(), Greater(0.0)}),
+       Key<&M::burn_time_s>("burn_time_s", "s",
+                            "the curve flown in this time at the same impulse (a warm or cold "
+                            "grain: thrust x curve end / burn_time_s)")
+           .Check({Finite(), Greater(0.0)})
+           .DefaultDoc("the curve's end"),
        Key<&M::propellant_mass_kg>("propellant_mass_kg", "kg", "propellant at ignition")
            .Check({Finite(), Greater(0.0)})
            .DefaultDoc("the grains' mass"),
        Key<&M::exhaust_velocity_mps>("exhaust_velocity_mps", "m/s",
                                      "effective exhaust velocity: mass flow = thrust / v_e")
            .Check({Finite(), Greater(0.0)})
-           .DefaultDoc("total impulse / propellant mass"),
+           .DefaultDoc("total impulse / propellant mass")};
+}
+
+/// The nozzle, the thrust line, the case and the grains.
+std::vector<SchemaKey> BodyKeys() {
+  return {
        Key<&M::nozzle_exit_area_m2>("nozzle_exit_area_m2", "m^2",
                                     "A_exit: pressure thrust and roll jet damping")
            .Check({Finite(), AtLeast(0.0)}),
@@ -163,8 +175,17 @@ const Schema& MotorSchema() {
        Key<&M::grain_separation_m>("grain_separation_m", "m", "gap between grains")
            .Check({Finite(), AtLeast(0.0)}),
        Key<&M::grain_radial_only>("grain_radial_only", "",
-                                  "only the bore burns (the ends are inhibited)")},
-      {}, &FinishMotor);
+                                  "only the bore burns (the ends are inhibited)")};
+}
+
+}  // namespace
+
+const Schema& MotorSchema() {
+  static const Schema schema = [] {
+    std::vector<SchemaKey> keys = ThrustKeys();
+    for (SchemaKey& key : BodyKeys()) keys.push_back(std::move(key));
+    return SchemaOf<M>("[[motor]] table", std::move(keys), {}, &FinishMotor);
+  }();
   return schema;
 }
 

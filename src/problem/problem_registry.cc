@@ -24,7 +24,8 @@ SchemaKey ProblemKey(std::string path, std::string_view unit, std::string_view d
 }
 
 /// aero.reference_length_m is needed when a non-zero damping moment has no length of its own.
-bool ReferenceLengthUsed(const ProblemSpec& spec) {
+template <class Owner>
+bool ReferenceLengthUsed(const Owner& spec) {
   const AeroSpec& a = spec.aero;
   return ((a.roll_damping_per_rad != 0.0 || a.roll_moment_coefficient != 0.0) &&
           !a.roll_reference_length_m) ||
@@ -34,20 +35,96 @@ bool ReferenceLengthUsed(const ProblemSpec& spec) {
          (a.yaw_damping_per_rad != 0.0 && !a.yaw_reference_length_m);
 }
 
+template <class Owner>
 constexpr Requirement kRequiredForMoments{
-    &RequirementOf<ProblemSpec, &ReferenceLengthUsed>,
+    &RequirementOf<Owner, &ReferenceLengthUsed<Owner>>,
     "when a moment coefficient is non-zero and its axis has no reference length of its own"};
 
 // The TOML key of a member is "section.member" by construction.
-#define SIXDOF_KEY(section, member, ...)                                                  \
-  ProblemKey<&ProblemSpec::section, &decltype(ProblemSpec::section)::member>(#section "." \
-                                                                             #member,     \
-                                                                             __VA_ARGS__)
+#define SIXDOF_OWNER_KEY(Owner, section, member, ...)                                    \
+  ProblemKey<&Owner::section, &decltype(Owner::section)::member>(#section "." #member, \
+                                                                 __VA_ARGS__)
+#define SIXDOF_KEY(section, member, ...) SIXDOF_OWNER_KEY(ProblemSpec, section, member, __VA_ARGS__)
 
 }  // namespace
 
-std::vector<SchemaKey> ProblemRegistryKeys() {
+template <class Owner>
+std::vector<SchemaKey> VehicleKeys() {
   return {
+      SIXDOF_OWNER_KEY(Owner, vehicle, mass_kg, "kg", "mass", {}, kRequired),
+      SIXDOF_OWNER_KEY(Owner, vehicle, inertia_x_kgm2, "kg m^2", "axial principal moment of inertia I_x", {},
+                 kRequired),
+      SIXDOF_OWNER_KEY(Owner, vehicle, inertia_y_kgm2, "kg m^2", "transverse principal moment of inertia I_y",
+                 {}, kRequired),
+      SIXDOF_OWNER_KEY(Owner, vehicle, inertia_z_kgm2, "kg m^2", "transverse principal moment of inertia I_z",
+                 {}, kRequired),
+      SIXDOF_OWNER_KEY(Owner, vehicle, cg_station_m, "m",
+                 "body station of the centre of mass (x_B forward from a datum of your choice; "
+                 "with [[motor]] tables the vehicle is the one without propellant)",
+                 {}, {}, "0"),
+      SIXDOF_OWNER_KEY(Owner, vehicle, aft_station_m, "m",
+                 "body station of the aft end (with nose_station_m: motors must lie between)"),
+      SIXDOF_OWNER_KEY(Owner, vehicle, nose_station_m, "m", "body station of the nose tip"),
+  };
+}
+
+template <class Owner>
+std::vector<SchemaKey> AeroKeys() {
+  return {
+      SIXDOF_OWNER_KEY(Owner, aero, model, "",
+                 "aerodynamic model: constant coefficients, or the report's tables (eq 6) in "
+                 "[aero.<coefficient>] sub-tables",
+                 {"constant", "nol"}),
+      SIXDOF_OWNER_KEY(Owner, aero, fin_cant_deg, "deg", "nol: average fin cant delta (with C_ldelta per rad)"),
+      SIXDOF_OWNER_KEY(Owner, aero, cxdelta2_per_rad2, "1/rad^2",
+                 "nol: C_X += cxdelta2 delta^2, the canted fins' induced drag (<= 0; an extension of "
+                 "the report's C_X, 0 there)"),
+      SIXDOF_OWNER_KEY(Owner, aero, asymmetry_a_deg, "deg",
+                 "nol: configurational asymmetry delta_A, pitch plane of the rolling body"),
+      SIXDOF_OWNER_KEY(Owner, aero, asymmetry_b_deg, "deg", "nol: configurational asymmetry delta_B, yaw plane"),
+      SIXDOF_OWNER_KEY(Owner, aero, roll_symmetry_deg, "deg",
+                 "nol: period of the roll-dependent coefficients, 90, 180 or 360 (KY(11))"),
+      SIXDOF_OWNER_KEY(Owner, aero, force_free_above_m, "m",
+                 "A_H: no aerodynamic force or moment above this altitude (report option c)"),
+      SIXDOF_OWNER_KEY(Owner, aero, moment_reference_station_m, "m",
+                 "body station the moment coefficients refer to; unset: the centre of mass"),
+      SIXDOF_OWNER_KEY(Owner, aero, reference_area_m2, "m^2", "reference area S", {}, kRequired),
+      SIXDOF_OWNER_KEY(Owner, aero, reference_length_m, "m",
+                 "reference length d; default of the three lengths below", {}, kRequiredForMoments<Owner>,
+                 "required when used"),
+      SIXDOF_OWNER_KEY(Owner, aero, roll_reference_length_m, "m",
+                 "arm and normalization length of the roll moment"),
+      SIXDOF_OWNER_KEY(Owner, aero, pitch_reference_length_m, "m",
+                 "... of the pitch moment (NESC brick: chord c)"),
+      SIXDOF_OWNER_KEY(Owner, aero, yaw_reference_length_m, "m", "... of the yaw moment (NESC brick: span b)"),
+      SIXDOF_OWNER_KEY(Owner, aero, drag_coefficient, "", "C_D: force q S C_D opposite the air velocity"),
+      SIXDOF_OWNER_KEY(Owner, aero, axial_force_coefficient, "", "C_X: force q S C_X along +x_B"),
+      SIXDOF_OWNER_KEY(Owner, aero, normal_force_slope_per_rad, "1/rad",
+                 "C_N_alpha: crossflow force -q S C_N_alpha (v, w)/V_A"),
+      SIXDOF_OWNER_KEY(Owner, aero, pitching_moment_slope_per_rad, "1/rad",
+                 "C_m_alpha: M_y = q S l_y C_m_alpha w/V_A, M_z = -q S l_z C_m_alpha v/V_A"),
+      SIXDOF_OWNER_KEY(Owner, aero, roll_moment_coefficient, "", "C_l0: constant rolling moment coefficient"),
+      SIXDOF_OWNER_KEY(Owner, aero, pitching_moment_coefficient, "",
+                 "constant: C_m0, a pitching moment fixed in the body's x-z plane (a "
+                 "configurational asymmetry)", {}, {}, "0"),
+      SIXDOF_OWNER_KEY(Owner, aero, roll_damping_per_rad, "1/rad", "C_lp, per unit p l_x / (2 V_A)"),
+      SIXDOF_OWNER_KEY(Owner, aero, pitch_damping_per_rad, "1/rad", "C_mq, per unit q l_y / (2 V_A)"),
+      SIXDOF_OWNER_KEY(Owner, aero, yaw_damping_per_rad, "1/rad", "C_nr, per unit r l_z / (2 V_A)"),
+      SIXDOF_OWNER_KEY(Owner, aero, damping_rates, "",
+                 "rates the damping sees: inertial p, q, r or relative to the air mass",
+                 {"inertial", "air_relative"}),
+      SIXDOF_OWNER_KEY(Owner, aero, minimum_airspeed_mps, "m/s",
+                 "airspeed floor of the damping normalization (NESC: 0.5 ft/s)"),
+  };
+}
+
+template std::vector<SchemaKey> VehicleKeys<ProblemSpec>();
+template std::vector<SchemaKey> VehicleKeys<UpperStageSpec>();
+template std::vector<SchemaKey> AeroKeys<ProblemSpec>();
+template std::vector<SchemaKey> AeroKeys<UpperStageSpec>();
+
+std::vector<SchemaKey> ProblemRegistryKeys() {
+  std::vector<SchemaKey> keys = {
       // [problem]
       SIXDOF_KEY(problem, name, "", "run name; defaults to the problem file's stem", {}, {},
                  "the file stem"),
@@ -66,23 +143,31 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
       SIXDOF_KEY(earth, surface_gravity_mps2, "m/s^2",
                  "sphere: if set, GM = surface_gravity_mps2 * radius_m^2 (report g_0 R_E^2)"),
       // [atmosphere]
+      // (A key's doc is in every resolved copy, so the docs of atmosphere.model and
+      // wind.model stay as they were: their "sounding" is documented by the allowed value and
+      // the [atmosphere.sounding] table.)
       SIXDOF_KEY(atmosphere, model, "",
                  "U.S. Standard Atmosphere 1976 (-5 to 1000 km), ARDC 1959 (the report's; -5 km "
                  "to 105 km' geopotential) or constant properties",
-                 {"us1976", "ardc1959", "constant"}),
+                 {"us1976", "ardc1959", "constant", "sounding"}),
       SIXDOF_KEY(atmosphere, density_kgpm3, "kg/m^3", "constant: air density"),
       SIXDOF_KEY(atmosphere, speed_of_sound_mps, "m/s", "constant: speed of sound"),
       SIXDOF_KEY(atmosphere, pressure_pa, "Pa", "constant: static pressure"),
       SIXDOF_KEY(atmosphere, temperature_k, "K", "constant: temperature"),
       // [wind]
       SIXDOF_KEY(wind, model, "", "horizontal wind relative to the Earth, by altitude",
-                 {"none", "constant", "table"}),
+                 {"none", "constant", "table", "sounding"}),
       SIXDOF_KEY(wind, speed_mps, "m/s", "constant: wind speed (with from_azimuth_deg)"),
       SIXDOF_KEY(wind, from_azimuth_deg, "deg",
                  "constant: direction it blows from, clockwise from north (report A_W)"),
       SIXDOF_KEY(wind, north_mps, "m/s",
                  "constant: north component, toward which it blows (with east_mps)"),
       SIXDOF_KEY(wind, east_mps, "m/s", "constant: east component (with north_mps)"),
+      SIXDOF_KEY(wind, file, "",
+                 "table: a CSV file (altitude_m and speed_mps, from_azimuth_deg or north_mps, "
+                 "east_mps columns) relative to the problem file, read into the arrays below",
+                 {}, {}, "none")
+          .InputOnly(),
       SIXDOF_KEY(wind, altitude_m, "m", "table: altitude breakpoints, strictly increasing"),
       SIXDOF_KEY(wind, speed_mps_table, "m/s",
                  "table: speed per breakpoint (with from_azimuth_deg_table)"),
@@ -90,21 +175,9 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
       SIXDOF_KEY(wind, north_mps_table, "m/s",
                  "table: north component per breakpoint (with east_mps_table)"),
       SIXDOF_KEY(wind, east_mps_table, "m/s", "table: east component per breakpoint"),
-      // [vehicle]
-      SIXDOF_KEY(vehicle, mass_kg, "kg", "mass", {}, kRequired),
-      SIXDOF_KEY(vehicle, inertia_x_kgm2, "kg m^2", "axial principal moment of inertia I_x", {},
-                 kRequired),
-      SIXDOF_KEY(vehicle, inertia_y_kgm2, "kg m^2", "transverse principal moment of inertia I_y",
-                 {}, kRequired),
-      SIXDOF_KEY(vehicle, inertia_z_kgm2, "kg m^2", "transverse principal moment of inertia I_z",
-                 {}, kRequired),
-      SIXDOF_KEY(vehicle, cg_station_m, "m",
-                 "body station of the centre of mass (x_B forward from a datum of your choice; "
-                 "with [[motor]] tables the vehicle is the one without propellant)",
-                 {}, {}, "0"),
-      SIXDOF_KEY(vehicle, aft_station_m, "m",
-                 "body station of the aft end (with nose_station_m: motors must lie between)"),
-      SIXDOF_KEY(vehicle, nose_station_m, "m", "body station of the nose tip"),
+  };
+  for (SchemaKey& key : VehicleKeys<ProblemSpec>()) keys.push_back(std::move(key));
+  std::vector<SchemaKey> launcher = {
       // [launcher]
       SIXDOF_KEY(launcher, length_m, "m",
                  "travel along the rail or tube until the vehicle leaves it; unset: no launcher",
@@ -118,51 +191,10 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
                  "Coulomb friction coefficient against the launcher's reaction", {}, {}, "0"),
       SIXDOF_KEY(launcher, allow_roll, "", "the vehicle may roll about its axis on the launcher",
                  {}, {}, "false"),
-      // [aero]
-      SIXDOF_KEY(aero, model, "",
-                 "aerodynamic model: constant coefficients, or the report's tables (eq 6) in "
-                 "[aero.<coefficient>] sub-tables",
-                 {"constant", "nol"}),
-      SIXDOF_KEY(aero, fin_cant_deg, "deg", "nol: average fin cant delta (with C_ldelta per rad)"),
-      SIXDOF_KEY(aero, cxdelta2_per_rad2, "1/rad^2",
-                 "nol: C_X += cxdelta2 delta^2, the canted fins' induced drag (<= 0; an extension of "
-                 "the report's C_X, 0 there)"),
-      SIXDOF_KEY(aero, asymmetry_a_deg, "deg",
-                 "nol: configurational asymmetry delta_A, pitch plane of the rolling body"),
-      SIXDOF_KEY(aero, asymmetry_b_deg, "deg", "nol: configurational asymmetry delta_B, yaw plane"),
-      SIXDOF_KEY(aero, roll_symmetry_deg, "deg",
-                 "nol: period of the roll-dependent coefficients, 90, 180 or 360 (KY(11))"),
-      SIXDOF_KEY(aero, force_free_above_m, "m",
-                 "A_H: no aerodynamic force or moment above this altitude (report option c)"),
-      SIXDOF_KEY(aero, moment_reference_station_m, "m",
-                 "body station the moment coefficients refer to; unset: the centre of mass"),
-      SIXDOF_KEY(aero, reference_area_m2, "m^2", "reference area S", {}, kRequired),
-      SIXDOF_KEY(aero, reference_length_m, "m",
-                 "reference length d; default of the three lengths below", {}, kRequiredForMoments,
-                 "required when used"),
-      SIXDOF_KEY(aero, roll_reference_length_m, "m",
-                 "arm and normalization length of the roll moment"),
-      SIXDOF_KEY(aero, pitch_reference_length_m, "m",
-                 "... of the pitch moment (NESC brick: chord c)"),
-      SIXDOF_KEY(aero, yaw_reference_length_m, "m", "... of the yaw moment (NESC brick: span b)"),
-      SIXDOF_KEY(aero, drag_coefficient, "", "C_D: force q S C_D opposite the air velocity"),
-      SIXDOF_KEY(aero, axial_force_coefficient, "", "C_X: force q S C_X along +x_B"),
-      SIXDOF_KEY(aero, normal_force_slope_per_rad, "1/rad",
-                 "C_N_alpha: crossflow force -q S C_N_alpha (v, w)/V_A"),
-      SIXDOF_KEY(aero, pitching_moment_slope_per_rad, "1/rad",
-                 "C_m_alpha: M_y = q S l_y C_m_alpha w/V_A, M_z = -q S l_z C_m_alpha v/V_A"),
-      SIXDOF_KEY(aero, roll_moment_coefficient, "", "C_l0: constant rolling moment coefficient"),
-      SIXDOF_KEY(aero, pitching_moment_coefficient, "",
-                 "constant: C_m0, a pitching moment fixed in the body's x-z plane (a "
-                 "configurational asymmetry)", {}, {}, "0"),
-      SIXDOF_KEY(aero, roll_damping_per_rad, "1/rad", "C_lp, per unit p l_x / (2 V_A)"),
-      SIXDOF_KEY(aero, pitch_damping_per_rad, "1/rad", "C_mq, per unit q l_y / (2 V_A)"),
-      SIXDOF_KEY(aero, yaw_damping_per_rad, "1/rad", "C_nr, per unit r l_z / (2 V_A)"),
-      SIXDOF_KEY(aero, damping_rates, "",
-                 "rates the damping sees: inertial p, q, r or relative to the air mass",
-                 {"inertial", "air_relative"}),
-      SIXDOF_KEY(aero, minimum_airspeed_mps, "m/s",
-                 "airspeed floor of the damping normalization (NESC: 0.5 ft/s)"),
+  };
+  for (SchemaKey& key : launcher) keys.push_back(std::move(key));
+  for (SchemaKey& key : AeroKeys<ProblemSpec>()) keys.push_back(std::move(key));
+  std::vector<SchemaKey> rest = {
       // [initial]
       SIXDOF_KEY(initial, type, "", "initial-state set: geodetic or the report's (eq 28)",
                  {"geodetic", "report"}),
@@ -242,8 +274,11 @@ std::vector<SchemaKey> ProblemRegistryKeys() {
       SIXDOF_KEY(analysis, resonance, "",
                  "write resonance.csv and the summary's resonance crossings (as run --resonance)"),
   };
+  for (SchemaKey& key : rest) keys.push_back(std::move(key));
+  return keys;
 }
 
 #undef SIXDOF_KEY
+#undef SIXDOF_OWNER_KEY
 
 }  // namespace sixdof

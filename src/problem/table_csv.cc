@@ -1,18 +1,12 @@
 #include "sixdof/problem/table_io.h"
 
 #include <algorithm>
-#include <cctype>
 #include <array>
-#include <charconv>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
-#include <system_error>
+#include <cstdint>
 #include <utility>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/csv_columns.h"
 #include "sixdof/input/input_file.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/input/fortran_fields.h"
@@ -21,78 +15,7 @@
 namespace sixdof {
 namespace {
 
-/// Parses a whole string as a finite double (C locale, optional leading '+').
-bool ParsePlainNumber(std::string_view s, double* out) {
-  if (s.size() > 1 && s.front() == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) return false;
-  *out = v;
-  return true;
-}
-
-// ---------------------------------------------------------------------------------------------
-// CSV reader
-
-std::string Trim(std::string_view s) {
-  const std::size_t first = s.find_first_not_of(" \t");
-  if (first == std::string_view::npos) return "";
-  const std::size_t last = s.find_last_not_of(" \t");
-  return std::string(s.substr(first, last - first + 1));
-}
-
-/// Cells of a CSV line: separated by commas outside double quotes, trimmed, quotes removed
-/// ("" inside quotes is one quote).
-std::vector<std::string> SplitCsv(std::string_view line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(Trim(cell));
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  cells.push_back(Trim(cell));
-  return cells;
-}
-
-/// A header cell that can be a column name: letters, digits and '_', at most 64 characters.
-bool LooksLikeColumnName(const std::string& cell) {
-  return !cell.empty() && cell.size() <= 64 &&
-         std::all_of(cell.begin(), cell.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
-}
-
-/// The header's column names for a message. A line that is not a header of names (another
-/// kind of file given as a table) is not echoed: messages never show a foreign file's content.
-std::string ListColumns(const std::vector<std::string>& header) {
-  if (!std::all_of(header.begin(), header.end(), LooksLikeColumnName)) {
-    return "the first line is not a header of column names: is this a CSV table?";
-  }
-  std::string text = "columns: ";
-  for (std::size_t i = 0; i < header.size(); ++i) text += (i > 0 ? ", " : "") + header[i];
-  return text;
-}
-
 constexpr std::size_t kMaxIssues = 20;
-
-}  // namespace
-
-namespace {
 
 /// One data row: the axis values and the value, with its line.
 struct CsvRow {
@@ -101,83 +24,20 @@ struct CsvRow {
   int line = 0;
 };
 
-/// The header of a table file: its line, its cells, and the columns of the wanted names.
-struct CsvHeader {
-  std::size_t index = 0;  ///< into the lines
-  int line = 0;
-  std::vector<std::string> cells;
-  std::vector<std::size_t> column;  ///< per wanted name (axes, then the value)
-};
-
-CsvHeader ReadHeader(const std::vector<std::string_view>& lines, const std::string& path,
-                     const std::string& table_name, const std::vector<std::string>& wanted) {
-  CsvHeader h;
-  while (h.index < lines.size()) {
-    const std::string t = Trim(lines[h.index]);
-    if (!t.empty() && t[0] != '#') break;
-    ++h.index;
-  }
-  if (h.index == lines.size()) {
-    throw InputError(InputIssue{path, table_name, 0, "",
-                                "a header line naming the columns (the file has none)"});
-  }
-  h.line = static_cast<int>(h.index) + 1;
-  h.cells = SplitCsv(lines[h.index]);
-  h.column.resize(wanted.size());
-  std::vector<InputIssue> issues;
-  for (std::size_t w = 0; w < wanted.size(); ++w) {
-    const std::string key = table_name + " column " + wanted[w];
-    if (std::find(wanted.begin(), wanted.begin() + static_cast<long>(w), wanted[w]) !=
-        wanted.begin() + static_cast<long>(w)) {
-      issues.push_back({path, key, h.line, wanted[w],
-                        "distinct axis and value columns (" + wanted[w] + " is named twice)"});
-      continue;
-    }
-    const auto first = std::find(h.cells.begin(), h.cells.end(), wanted[w]);
-    if (first == h.cells.end()) {
-      issues.push_back({path, key, h.line, "",
-                        "a column named '" + wanted[w] + "' in the header (" + ListColumns(h.cells) + ")"});
-    } else if (std::find(first + 1, h.cells.end(), wanted[w]) != h.cells.end()) {
-      issues.push_back({path, key, h.line, wanted[w],
-                        "a column name given once in the header (" + ListColumns(h.cells) + ")"});
-    } else {
-      h.column[w] = static_cast<std::size_t>(first - h.cells.begin());
-    }
-  }
-  if (!issues.empty()) throw InputError(std::move(issues));
-  return h;
-}
-
-std::vector<CsvRow> ReadRows(const std::vector<std::string_view>& lines, const CsvHeader& h,
-                             const std::string& path, const std::string& table_name,
-                             const std::vector<std::string>& wanted, int n_axes) {
-  std::vector<CsvRow> rows;
-  std::vector<InputIssue> issues;
-  for (std::size_t li = h.index + 1; li < lines.size() && issues.size() < kMaxIssues; ++li) {
-    const std::string t = Trim(lines[li]);
-    if (t.empty() || t[0] == '#') continue;
-    const int line = static_cast<int>(li) + 1;
-    const std::vector<std::string> cells = SplitCsv(lines[li]);
-    if (cells.size() != h.cells.size()) {
-      issues.push_back({path, table_name + " row", line, std::to_string(cells.size()) + " cells",
-                        std::to_string(h.cells.size()) + " cells, as in the header on line " +
-                            std::to_string(h.line)});
-      continue;
-    }
-    CsvRow row;
-    row.line = line;
+/// The rows of the axis columns and the value column (`wanted`: the axes, then the value).
+std::vector<CsvRow> ReadRows(const std::vector<std::string_view>& lines, const std::string& path,
+                             const std::string& table_name, const std::vector<std::string>& wanted,
+                             int n_axes) {
+  std::vector<CsvColumnRequest> requests;
+  for (const std::string& name : wanted) requests.push_back({name});
+  const CsvColumns csv = ReadCsvColumns(lines, path, table_name, requests);
+  std::vector<CsvRow> rows(csv.rows());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    rows[r].line = csv.row_lines[r];
     for (std::size_t w = 0; w < wanted.size(); ++w) {
-      const std::string& cell = cells[h.column[w]];
-      double v = 0.0;
-      if (!ParsePlainNumber(cell, &v)) {
-        issues.push_back({path, table_name + " column " + wanted[w], line, cell, "a finite number"});
-        continue;
-      }
-      (w < static_cast<std::size_t>(n_axes) ? row.x[w] : row.value) = v;
+      (w < static_cast<std::size_t>(n_axes) ? rows[r].x[w] : rows[r].value) = csv.At(r, w);
     }
-    rows.push_back(row);
   }
-  if (!issues.empty()) throw InputError(std::move(issues));
   return rows;
 }
 
@@ -281,8 +141,7 @@ Table ReadTableCsv(const std::filesystem::path& file, const std::string& table_n
   const std::vector<std::string_view> lines = SplitLines(text);
   std::vector<std::string> wanted = axis_columns;
   wanted.push_back(value_column);
-  const CsvHeader header = ReadHeader(lines, path, table_name, wanted);
-  const std::vector<CsvRow> rows = ReadRows(lines, header, path, table_name, wanted, n_axes);
+  const std::vector<CsvRow> rows = ReadRows(lines, path, table_name, wanted, n_axes);
   std::vector<std::vector<double>> axes = ReadAxes(rows, path, table_name, axis_columns);
   std::vector<double> values = GridValues(rows, axes, path, table_name, axis_columns);
   return BuildTable(path, [&] {

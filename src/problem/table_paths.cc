@@ -62,6 +62,16 @@ TableSpec& TableFor(ProblemSpec& spec, std::string_view section) {
   return spec.aero.tables[std::string(section.substr(5))];
 }
 
+const TableSpec* FindTable(const UpperStageSpec& stage, std::string_view section) {
+  if (!section.starts_with("aero.")) return nullptr;
+  const auto it = stage.aero.tables.find(std::string(section.substr(5)));
+  return it == stage.aero.tables.end() ? nullptr : &it->second;
+}
+
+TableSpec& TableFor(UpperStageSpec& stage, std::string_view section) {
+  return stage.aero.tables[std::string(section.substr(5))];
+}
+
 bool IsTableScalarPath(std::string_view path) {
   const auto [section, leaf] = SplitLeaf(path);
   return ((leaf == "scale" || leaf == "constant") && IsTableSection(section)) ||
@@ -89,7 +99,16 @@ std::string TableValuePath(std::string_view section, std::size_t k) {
   return std::string(section) + ".values[" + std::to_string(k) + "]";
 }
 
-std::optional<double> GetTableScalar(const ProblemSpec& spec, std::string_view path) {
+namespace {
+const std::string& SourceOf(const ProblemSpec& spec) { return spec.source_file; }
+const std::string& SourceOf(const UpperStageSpec&) {
+  static const std::string none;
+  return none;
+}
+}  // namespace
+
+template <class Owner>
+std::optional<double> GetTableScalar(const Owner& spec, std::string_view path) {
   if (const auto node = ParseTableValuePath(path)) {
     const TableSpec* table = FindTable(spec, node->first);
     if (table == nullptr || node->second >= table->values.size()) return std::nullopt;
@@ -102,12 +121,13 @@ std::optional<double> GetTableScalar(const ProblemSpec& spec, std::string_view p
   return table->constant;
 }
 
-void SetTableScalar(ProblemSpec& spec, std::string_view path, double value) {
+template <class Owner>
+void SetTableScalar(Owner& spec, std::string_view path, double value) {
   if (const auto node = ParseTableValuePath(path)) {
     const TableSpec* existing = FindTable(spec, node->first);
     const std::size_t n = existing == nullptr ? 0 : existing->values.size();
     if (node->second >= n) {
-      throw InputError(InputIssue{spec.source_file, std::string(path), 0, std::to_string(value),
+      throw InputError(InputIssue{SourceOf(spec), std::string(path), 0, std::to_string(value),
                                   n == 0 ? "a tabulated [" + node->first + "] in the problem"
                                          : "an index from 0 to " + std::to_string(n - 1) +
                                                " into the " + std::to_string(n) + " values of [" +
@@ -120,7 +140,7 @@ void SetTableScalar(ProblemSpec& spec, std::string_view path, double value) {
   if (leaf == "scale") {
     const TableSpec* existing = FindTable(spec, section);
     if (existing == nullptr) {
-      throw InputError(InputIssue{spec.source_file, std::string(path), 0, std::to_string(value),
+      throw InputError(InputIssue{SourceOf(spec), std::string(path), 0, std::to_string(value),
                                   "a table [" + std::string(section) + "] in the problem to scale"});
     }
     TableFor(spec, section).scale = value;
@@ -128,12 +148,17 @@ void SetTableScalar(ProblemSpec& spec, std::string_view path, double value) {
   }
   TableSpec& table = TableFor(spec, section);
   if (!table.axes.empty()) {
-    throw InputError(InputIssue{spec.source_file, std::string(path), table.line, std::to_string(value),
+    throw InputError(InputIssue{SourceOf(spec), std::string(path), table.line, std::to_string(value),
                                 "a coefficient given as a constant (this one is a table; use " +
                                     std::string(section) + ".scale)"});
   }
   if (table.source.empty()) table.source = "inline";
   table.constant = value;
 }
+
+template std::optional<double> GetTableScalar(const ProblemSpec&, std::string_view);
+template std::optional<double> GetTableScalar(const UpperStageSpec&, std::string_view);
+template void SetTableScalar(ProblemSpec&, std::string_view, double);
+template void SetTableScalar(UpperStageSpec&, std::string_view, double);
 
 }  // namespace sixdof

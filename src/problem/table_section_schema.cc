@@ -68,8 +68,9 @@ void* OpenSection(void*, const SchemaTable&, ReadScope& scope) {
   return &scope.context().Scratch<In>(scope.prefix());
 }
 
+template <class Owner>
 void CloseSection(void* object, const SchemaTable& table, ReadScope& scope) {
-  ProblemSpec& spec = *static_cast<ProblemSpec*>(object);
+  Owner& spec = *static_cast<Owner*>(object);
   CommitTableSection(scope.context().Scratch<In>(scope.prefix()), table.path, scope,
                      &TableFor(spec, table.path));
 }
@@ -85,8 +86,9 @@ std::string NumberList(const std::vector<double>& values) {
 
 /// A table section written inline (data read from files included), so the resolved problem
 /// needs no other file.
+template <class Owner>
 std::string WriteSection(const void* object, const SchemaTable& section, std::string_view prefix) {
-  const TableSpec* table = FindTable(*static_cast<const ProblemSpec*>(object), section.path);
+  const TableSpec* table = FindTable(*static_cast<const Owner*>(object), section.path);
   if (table == nullptr) return "";
   std::string text(1, '\n');  // (not "\n" + ...: a false -Wrestrict of GCC 12)
   text += section.Header(prefix) + "\n";
@@ -112,9 +114,10 @@ bool SameList(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 /// The same data as far as the file can tell (where it was read from aside).
+template <class Owner>
 bool SameSection(const void* a, const void* b, const SchemaTable& section) {
-  const TableSpec* x = FindTable(*static_cast<const ProblemSpec*>(a), section.path);
-  const TableSpec* y = FindTable(*static_cast<const ProblemSpec*>(b), section.path);
+  const TableSpec* x = FindTable(*static_cast<const Owner*>(a), section.path);
+  const TableSpec* y = FindTable(*static_cast<const Owner*>(b), section.path);
   if (x == nullptr || y == nullptr) return x == y;
   return x->axis_names == y->axis_names &&
          std::equal(x->axes.begin(), x->axes.end(), y->axes.begin(), y->axes.end(), SameList) &&
@@ -123,11 +126,11 @@ bool SameSection(const void* a, const void* b, const SchemaTable& section) {
          x->interpolation == y->interpolation && SameDouble(x->scale, y->scale);
 }
 
-}  // namespace
-
-std::vector<SchemaTable> ProblemTableSections() {
+template <class Owner>
+std::vector<SchemaTable> TableSectionsOf(bool aero_only) {
   std::vector<SchemaTable> tables;
   for (const std::string& path : TableSections()) {
+    if (aero_only && !path.starts_with("aero.")) continue;
     SchemaTable table;
     table.path = path;
     table.kind = TableKind::kSection;
@@ -135,12 +138,20 @@ std::vector<SchemaTable> ProblemTableSections() {
     table.doc_name = path.starts_with("aero.") ? "aero.<coefficient>" : "";
     table.schema = &SchemaForAxes(TableAxisNames(path));
     table.open = &OpenSection;
-    table.close = &CloseSection;
-    table.write = &WriteSection;
-    table.same = &SameSection;
+    table.close = &CloseSection<Owner>;
+    table.write = &WriteSection<Owner>;
+    table.same = &SameSection<Owner>;
     tables.push_back(std::move(table));
   }
   return tables;
+}
+
+}  // namespace
+
+std::vector<SchemaTable> ProblemTableSections() { return TableSectionsOf<ProblemSpec>(false); }
+
+std::vector<SchemaTable> UpperStageTableSections() {
+  return TableSectionsOf<UpperStageSpec>(true);
 }
 
 }  // namespace sixdof

@@ -14,5 +14,7 @@ namespace sixdof {
 
 /// One schema table per entry of TableSections() (problem/table_paths.h), in that order.
 std::vector<SchemaTable> ProblemTableSections();
+/// The aero.* sections, for an [[upper_stage]] item (UpperStageSpec).
+std::vector<SchemaTable> UpperStageTableSections();
 
 }  // namespace sixdof

@@ -1,6 +1,7 @@
 #include "problem/validate_limits.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "sixdof/environment/ardc1959.h"
 #include "sixdof/environment/us1976.h"
@@ -68,6 +69,8 @@ void CheckInitialAltitude(const ProblemSpec& spec, const FailFunction& fail) {
   } else if (model == "ardc1959") {
     low = kArdc1959MinAltitudeM;
     high = kArdc1959MaxAltitudeM;
+  } else if (const auto range = SoundingRangeM(spec)) {
+    std::tie(low, high) = *range;  // from the lowest level
   }
   const double h = spec.initial.altitude_m;
   if (std::isfinite(h) && (h < low || h > high)) {
@@ -89,6 +92,12 @@ void CheckTableSizes(const ProblemSpec& spec, const FailFunction& fail) {
   };
   for (const auto& [name, table] : spec.aero.tables) check("aero." + name, table);
   if (spec.atmosphere.density_deviation) check("atmosphere.density_deviation", *spec.atmosphere.density_deviation);
+  if (const auto& s = spec.atmosphere.sounding; s && s->geopotential_height_m.size() > limit) {
+    fail("atmosphere.sounding.geopotential_height_m",
+         std::to_string(s->geopotential_height_m.size()) + " levels",
+         "a sounding of at most " + std::to_string(limit) + " levels (--max-table-points raises "
+         "the limit)");
+  }
 }
 
 }  // namespace
@@ -100,6 +109,7 @@ void CheckLimits(const ProblemSpec& spec, const FailFunction& fail) {
   CheckInitialAltitude(spec, fail);
   CheckTableSizes(spec, fail);
   CheckPowered(spec, fail);
+  CheckWeather(spec, fail);
 }
 
 }  // namespace sixdof::internal

@@ -12,14 +12,19 @@ namespace sixdof::internal {
 namespace {
 
 /// A motor's stations (nozzle, propellant, case, the grain stack's ends) within the body.
+/// (An upper stage's motor: within that stage's body.)
 void CheckMotorInBody(const ProblemSpec& spec, std::size_t k, const FailFunction& fail) {
-  const VehicleSpec& v = spec.vehicle;
-  if (!v.aft_station_m || !v.nose_station_m) return;
   const MotorSpec& m = spec.motors[k];
+  const std::size_t stage = static_cast<std::size_t>(m.stage.value_or(1));
+  if (stage > spec.upper_stages.size() + 1) return;  // CheckStaging reports it
+  const VehicleSpec& v = stage == 1 ? spec.vehicle : spec.upper_stages[stage - 2].vehicle;
+  const std::string owner = stage == 1 ? "" : "upper_stage[" + std::to_string(stage - 1) + "].";
+  if (!v.aft_station_m || !v.nose_station_m) return;
   const std::string prefix = "motor[" + std::to_string(k + 1) + "].";  // as the reader names it
-  const std::string body = "a station within the body, from vehicle.aft_station_m = " +
-                           FormatDouble(*v.aft_station_m) + " to vehicle.nose_station_m = " +
-                           FormatDouble(*v.nose_station_m) + " m";
+  const std::string body = "a station within the body, from " + owner +
+                           "vehicle.aft_station_m = " + FormatDouble(*v.aft_station_m) + " to " +
+                           owner + "vehicle.nose_station_m = " + FormatDouble(*v.nose_station_m) +
+                           " m";
   const auto inside = [&](const std::string& key, double x, const std::string& what) {
     if (x < *v.aft_station_m || x > *v.nose_station_m) {
       fail(prefix + key, FormatDouble(x), what.empty() ? body : what + ": " + body);
@@ -85,6 +90,7 @@ void CheckLauncher(const ProblemSpec& spec, const FailFunction& fail) {
 
 void CheckPowered(const ProblemSpec& spec, const FailFunction& fail) {
   CheckLauncher(spec, fail);
+  CheckStaging(spec, fail);
   for (std::size_t k = 0; k < spec.motors.size(); ++k) CheckMotorInBody(spec, k, fail);
   const VehicleSpec& v = spec.vehicle;
   if (v.aft_station_m && v.nose_station_m && !(*v.aft_station_m < *v.nose_station_m)) {

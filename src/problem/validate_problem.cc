@@ -382,13 +382,11 @@ class Validator {
 
 }  // namespace
 
-void ValidateProblem(const ProblemSpec& spec) {
-  std::vector<InputIssue> issues = Validator(spec).Run();
-  if (!issues.empty()) throw InputError(std::move(issues));
-}
+void ValidateProblem(const ProblemSpec& spec) { ValidateProblemTree(spec, ""); }
 
 void ValidateProblemTree(const ProblemSpec& spec, const std::string& key_prefix) {
   std::vector<InputIssue> issues = Validator(spec).Run();
+  internal::AppendUpperStageIssues(spec, &issues);
   for (InputIssue& issue : issues) {
     if (issue.file == spec.source_file && !issue.key_path.empty()) {
       issue.key_path = key_prefix + issue.key_path;

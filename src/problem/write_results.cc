@@ -17,9 +17,16 @@ namespace sixdof {
 
 std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResult<double>& result,
                                 std::span<const int> columns) {
+  return FormatTrajectoryCsv(model, CalcOutputRows(model, result), columns);
+}
+
+std::string FormatTrajectoryCsv(const Model<double>& model, const std::vector<OutputRow<double>>& rows,
+                                std::span<const int> columns) {
   std::vector<int> all;
   if (columns.empty()) {
-    const int count = model.powered() ? kNumOutputColumns : kNumUnpoweredOutputColumns;
+    const int count = model.staged()    ? kNumOutputColumns
+                      : model.powered() ? kNumSingleStageOutputColumns
+                                        : kNumUnpoweredOutputColumns;
     for (int c = 0; c < count; ++c) all.push_back(c);
     columns = all;
   }
@@ -30,10 +37,11 @@ std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResu
     text += names[static_cast<std::size_t>(columns[i])];
   }
   text += '\n';
-  for (const OutputRow<double>& row : CalcOutputRows(model, result)) {
+  text.reserve(text.size() + rows.size() * columns.size() * 24);  // a number and its comma
+  for (const OutputRow<double>& row : rows) {
     for (std::size_t i = 0; i < columns.size(); ++i) {
       if (i > 0) text += ',';
-      text += FormatNumber(row[static_cast<std::size_t>(columns[i])]);
+      AppendNumber(row[static_cast<std::size_t>(columns[i])], &text);
     }
     text += '\n';
   }
@@ -81,7 +89,8 @@ void WriteEvents(const Model<double>& model, const SimulationResult<double>& res
   const LaunchPoint<double> launch = CalcLaunchPoint(model, result);
   std::vector<OutputRow<double>> rows;
   for (const EventRecord<double>& e : result.events) {
-    rows.push_back(CalcOutputRow(model, TrajectorySample<double>{e.time_s, e.state, 0.0}, launch));
+    rows.push_back(
+        CalcOutputRow(model, TrajectorySample<double>{e.time_s, e.state, 0.0, e.stage}, launch));
   }
   j->BeginArray("events");
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -112,7 +121,15 @@ void WriteEvents(const Model<double>& model, const SimulationResult<double>& res
 std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
                               const SimulationResult<double>& result, double wall_time_s,
                               const ResonanceReport* resonance) {
-  const FlightSummary flight = SummarizeFlight(CalcOutputRows(scenario.model, result));
+  return FormatSummaryJson(spec, scenario, result, CalcOutputRows(scenario.model, result),
+                           wall_time_s, resonance);
+}
+
+std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
+                              const SimulationResult<double>& result,
+                              const std::vector<OutputRow<double>>& rows, double wall_time_s,
+                              const ResonanceReport* resonance) {
+  const FlightSummary flight = SummarizeFlight(rows);
   JsonWriter j;
   j.BeginObject();
   j.BeginObject("program").String("name", "sixdof").String("version", SIXDOF_VERSION).EndObject();

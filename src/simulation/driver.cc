@@ -20,6 +20,7 @@
 #include "simulation/secant_termination.h"
 #include "simulation/stepper.h"
 #include "sixdof/input/value_text.h"
+#include "dynamics/powered_dynamics.h"
 
 namespace sixdof {
 namespace {
@@ -60,6 +61,16 @@ class Driver {
   /// Derivative parts only: the values are unchanged.
   void ApplySaltation(const EventFunction& g, double t, const StateVector<T>& f_before,
                       StateVector<T>* y);
+  /// A time event at t_s(p) where the right-hand side jumps in time (thrust at an ignition or
+  /// a burnout whose curve does not start or end at 0): dy+/dp = dy-/dp + (f- - f+) dt_s/dp,
+  /// f-+ the right-hand side 1e-9 (1 + |t|) s before and after the event.
+  void ApplyTimeSaltation(double t, const std::vector<double>& dts_dp, StateVector<T>* y);
+  /// A stage separation at (t, *y) from stage index `below` to the phase's stage: the state
+  /// moves to the new CG (dynamics SeparationState, G). For Jet the separation time t_s(p)
+  /// carries derivatives (burn times, delays): dy+/dp = G (dy-/dp + f- dt_s/dp) + dG/dp -
+  /// f+ dt_s/dp, the saltation of a time event with a reset map (f_before = f-; nullptr for
+  /// double). False when the vehicle is still on its launcher (the run has ended).
+  bool Separate(int below, double t, const StateVector<T>* f_before, StateVector<T>* y);
   void Fail(SimulationStatus status, const std::string& message, double t,
             const StateVector<T>& y, double h) {
     EndWithFailure(status, message, &result_);
@@ -91,6 +102,7 @@ bool Driver<T, StepperT, Termination>::Start() {
     return false;
   }
   if (events_.Start(t0, y0, &rhs_.phase)) f0 = rhs_(t0, y0);  // in the initial phase
+  observer_.set_stage(rhs_.phase.stage);
   stepper_.Start(t0, y0, f0, s_.termination.time_s);
   observer_.Start(t0, y0, stepper_.h());
   return true;
@@ -171,15 +183,27 @@ typename Driver<T, StepperT, Termination>::Next Driver<T, StepperT, Termination>
   observer_.AfterStep(result_.stats.steps, step.final, t_stop, y_stop, step.h);
   if (cut) {
     if (!events_.SwitchName(switching).empty()) {
-      result_.events.push_back({events_.SwitchName(switching), t_stop, y_stop});
+      result_.events.push_back({events_.SwitchName(switching), t_stop, y_stop, rhs_.phase.stage});
     }
+    const int stage = rhs_.phase.stage;
     if constexpr (std::is_same_v<T, double>) {
       events_.Switch(switching, &rhs_.phase);
+      if (rhs_.phase.stage != stage && !Separate(stage, t_stop, nullptr, &y_cut_)) {
+        return Next::kEnded;
+      }
     } else {
       const StateVector<T> f_before = rhs_(t_stop, y_cut_);
       events_.Switch(switching, &rhs_.phase);
-      ApplySaltation(events_.SwitchFunction(switching), t_stop, f_before, &y_cut_);
+      const std::vector<double>& dts_dp = events_.SwitchTimeDerivative(switching);
+      if (rhs_.phase.stage != stage) {
+        if (!Separate(stage, t_stop, &f_before, &y_cut_)) return Next::kEnded;
+      } else if (!dts_dp.empty()) {
+        ApplyTimeSaltation(t_stop, dts_dp, &y_cut_);
+      } else {
+        ApplySaltation(events_.SwitchFunction(switching), t_stop, f_before, &y_cut_);
+      }
     }
+    observer_.set_stage(rhs_.phase.stage);
     stepper_.Restart(t_stop, y_cut_, rhs_(t_stop, y_cut_));
     return Next::kCut;
   }
@@ -216,6 +240,46 @@ void Driver<T, StepperT, Termination>::ApplySaltation(const EventFunction& g, do
   for (int i = 0; i < kStateSize; ++i) {
     (*y)(i).v += (Value(f_before(i)) - Value(f_after(i))) * dts_dp;
   }
+}
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+void Driver<T, StepperT, Termination>::ApplyTimeSaltation(double t,
+                                                          const std::vector<double>& dts_dp,
+                                                          StateVector<T>* y) {
+  if constexpr (!std::is_same_v<T, double>) {
+    const double delta = 1e-9 * (1.0 + std::abs(t));
+    const StateVector<T> f_minus = rhs_(t - delta, *y), f_plus = rhs_(t + delta, *y);
+    for (int i = 0; i < kStateSize; ++i) {
+      const double jump = Value(f_minus(i)) - Value(f_plus(i));
+      for (std::size_t k = 0; k < dts_dp.size(); ++k) (*y)(i).v(k) += jump * dts_dp[k];
+    }
+  }
+}
+
+template <typename T, typename StepperT, typename Termination>
+  requires Stepper<StepperT, T>
+bool Driver<T, StepperT, Termination>::Separate(int below, double t,
+                                                const StateVector<T>* f_before,
+                                                StateVector<T>* y) {
+  if (rhs_.phase.constraint != Constraint::kFree) {
+    Fail(SimulationStatus::kSeparationOnLauncher,
+         "separation " + std::to_string(rhs_.phase.stage) + " at t = " + FormatDouble(t) +
+             " s, before the vehicle left its launcher",
+         t, *y, stepper_.h());
+    return false;
+  }
+  const Model<T>& model = s_.model;
+  const T& t_s = model.separation_times_s[static_cast<std::size_t>(rhs_.phase.stage - 1)];
+  if constexpr (!std::is_same_v<T, double>) {
+    for (int i = 0; i < kStateSize; ++i) (*y)(i).v += Value((*f_before)(i)) * t_s.v;
+  }
+  *y = SeparationState(model.Stage(below), model.Stage(rhs_.phase.stage), t_s, *y);
+  if constexpr (!std::is_same_v<T, double>) {
+    const StateVector<T> f_after = rhs_(t, *y);
+    for (int i = 0; i < kStateSize; ++i) (*y)(i).v -= Value(f_after(i)) * t_s.v;
+  }
+  return true;
 }
 
 }  // namespace

@@ -1,10 +1,22 @@
 #include "simulation/event_set.h"
 
+#include <algorithm>
+
 #include "sixdof/core/scalar.h"
 #include "sixdof/math/root_finding.h"
 #include "sixdof/vehicle/motor.h"
 
 namespace sixdof {
+namespace {
+
+std::vector<double> DerivativeParts(double) { return {}; }
+/// Empty when every part is 0 (a time no seed depends on: nothing to correct).
+std::vector<double> DerivativeParts(const Jet& x) {
+  if (x.v.isZero(0.0)) return {};
+  return {x.v.data(), x.v.data() + x.v.size()};
+}
+
+}  // namespace
 
 template <typename T>
 std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model) {
@@ -14,15 +26,23 @@ std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model) {
     const SwitchAction aero_off_above = [](bool above, FlightPhase* phase) {
       phase->aero = above ? AeroSwitch::kOff : AeroSwitch::kOn;
     };
-    events.push_back(
-        {{EventQuantity::kAltitude, *model.aero.force_free_above_m, true}, aero_off_above});
+    events.emplace_back();
+    events.back().g = {EventQuantity::kAltitude, *model.aero.force_free_above_m, true};
+    events.back().action = aero_off_above;
   }
   const SwitchAction none = [](bool, FlightPhase*) {};
   const auto once = [&](EventFunction g, SwitchAction action, std::string name) {
-    SwitchingEvent e{g, std::move(action)};
+    SwitchingEvent e;
+    e.g = g;
+    e.action = std::move(action);
     e.name = std::move(name);
     e.once = true;
     events.push_back(std::move(e));
+  };
+  // A time event at t_s(p).
+  const auto at_time = [&](const T& t_s, SwitchAction action, std::string name) {
+    once({EventQuantity::kTime, Value(t_s), false}, std::move(action), std::move(name));
+    events.back().time_derivative = DerivativeParts(t_s);
   };
   if (model.launcher.present()) {
     // g = L - travel: on the launcher while g > 0.
@@ -41,10 +61,21 @@ std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model) {
   for (std::size_t i = 0; i < model.propulsion.motors.size(); ++i) {
     const Motor<T>& motor = model.propulsion.motors[i];
     const std::string n = std::to_string(i + 1);
-    once({EventQuantity::kTime, Value(motor.ignition_time_s), false}, none, "ignition_" + n);
-    once({EventQuantity::kTime, Value(BurnoutTime(motor)), false}, none, "burnout_" + n);
+    at_time(motor.ignition_time_s, none, "ignition_" + n);
+    at_time(BurnoutTime(motor), none, "burnout_" + n);
   }
-  if (model.powered() || model.launcher.present()) {
+  // Separation j + 1 at its time: stage j + 1 flies after it. (At the start every event sets
+  // the side it is on: before a separation at most stage j, after it at least j + 1.)
+  for (std::size_t j = 0; j < model.separation_times_s.size(); ++j) {
+    const int after = static_cast<int>(j) + 1;
+    at_time(model.separation_times_s[j],
+            [after](bool before, FlightPhase* phase) {
+              phase->stage =
+                  before ? std::min(phase->stage, after - 1) : std::max(phase->stage, after);
+            },
+            "separation_" + std::to_string(after));
+  }
+  if (model.powered() || model.launcher.present() || model.staged()) {
     once({EventQuantity::kVerticalSpeed, 0.0, true}, none, "apogee");
     events.back().arm_above = 1e-6;  // m/s
   }

@@ -42,6 +42,9 @@ struct SwitchingEvent {
   /// A once-event below zero is armed when g rises above this (apogee: 1e-6 m/s, so that the
   /// round-off of a vehicle held on its launcher, ~1e-17 m/s, does not arm it).
   double arm_above = 0.0;
+  /// A time event whose time t_s(p) carries derivatives (a Jet run's ignition, burnout or
+  /// separation): dt_s/dp, for the saltation of the right-hand side's jump; empty otherwise.
+  std::vector<double> time_derivative;
 };
 
 /// A terminal event and its g at the start and the end of the current step.
@@ -52,8 +55,9 @@ struct TerminalEventState {
 };
 
 /// The model's switching events: the force-free altitude when aero.force_free_above_m is set;
-/// a powered vehicle's ignitions, burnouts and apogee, and the rail exit of a launcher (each
-/// once; a time event changes no phase: it cuts the step where the thrust has a kink).
+/// a powered vehicle's ignitions, burnouts and apogee, the rail exit of a launcher, and each
+/// stage separation (each once; an ignition or burnout changes no phase: it cuts the step
+/// where the thrust has a kink; a separation changes the phase's stage).
 template <typename T>
 std::vector<SwitchingEvent> MakeSwitchingEvents(const Model<T>& model);
 
@@ -79,6 +83,10 @@ class EventSet {
   /// Its event function.
   const EventFunction& SwitchFunction(int index) const {
     return switching_[static_cast<std::size_t>(index)].g;
+  }
+  /// Its dt_s/dp (SwitchingEvent::time_derivative).
+  const std::vector<double>& SwitchTimeDerivative(int index) const {
+    return switching_[static_cast<std::size_t>(index)].time_derivative;
   }
   /// Its name ("" for the force-free altitude, which is not recorded).
   const std::string& SwitchName(int index) const {

@@ -23,11 +23,16 @@ class Observer {
   void Start(double t, const StateVector<T>& y, double h);
 
   /// A sample at exactly (t, y); h is the step in use.
-  void Add(double t, const StateVector<T>& y, double h) { samples_->push_back({T(t), y, h}); }
+  void Add(double t, const StateVector<T>& y, double h) {
+    samples_->push_back({T(t), y, h, stage_});
+  }
   /// The final sample at a terminal event, its time carrying derivatives (T).
   void AddAtEvent(const T& t, const StateVector<T>& y, double h) {
-    samples_->push_back({t, y, h});
+    samples_->push_back({t, y, h, stage_});
   }
+  /// The flying stage's index, recorded with every later sample (the driver sets it at the
+  /// start and after each switch).
+  void set_stage(int stage) { stage_ = stage; }
 
   /// The regular and requested samples in (seg.t0, t_stop] in time order, from the segment;
   /// y_stop is the state at t_stop. include_stop = false: in (seg.t0, t_stop) only (a terminal
@@ -52,6 +57,7 @@ class Observer {
   std::vector<TrajectorySample<T>>* samples_;
   long next_sample_ = 1;       ///< next k of the regular grid
   std::size_t next_time_ = 0;  ///< next entry of options_.times_s
+  int stage_ = 0;
 };
 
 }  // namespace sixdof

@@ -25,7 +25,7 @@ const std::array<std::string_view, kNumOutputColumns>& OutputColumnNames() {
       "speed_of_sound_mps", "gravity_mps2", "aero_roll_rate_radps", "range_longitudinal_m",
       "range_latitudinal_m", "step_s", "north_m", "east_m", "up_m", "downrange_m",
       "crossrange_m", "ground_range_m", "thrust_n", "mass_kg", "cg_station_m",
-      "inertia_x_kgm2", "inertia_y_kgm2", "inertia_z_kgm2"};
+      "inertia_x_kgm2", "inertia_y_kgm2", "inertia_z_kgm2", "stage"};
   return names;
 }
 
@@ -94,8 +94,9 @@ void SetMassColumns(const Model<T>& model, const T& t, const FlightCondition<T>&
 }
 
 template <typename T>
-OutputRow<T> CalcRow(const Model<T>& model, const TrajectorySample<T>& sample,
+OutputRow<T> CalcRow(const Model<T>& vehicle, const TrajectorySample<T>& sample,
                      const LaunchPoint<T>* launch) {
+  const Model<T>& model = vehicle.Stage(sample.stage);
   using std::atan2;
   const T deg(units::kRadToDeg);
   FlightCondition<T> fc;
@@ -160,6 +161,7 @@ OutputRow<T> CalcRow(const Model<T>& model, const TrajectorySample<T>& sample,
   row[kColSpeedOfSound] = fc.air.speed_of_sound_mps;
   row[kColGravity] = model.earth.CalcGravity(PositionI(y)).norm();
   row[kColStep] = T(sample.step_s);
+  row[kColStage] = T(static_cast<double>(sample.stage + 1));
   SetLaunchRelative(model, fc, launch, &row);
   return row;
 }

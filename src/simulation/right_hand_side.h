@@ -12,6 +12,7 @@ namespace sixdof {
 struct FlightPhase {
   AeroSwitch aero = AeroSwitch::kOn;  ///< report option c: off above the force-free altitude A_H
   Constraint constraint = Constraint::kFree;  ///< on the launcher until rail exit (issue #13)
+  int stage = 0;  ///< the flying stage's index (Model::Stage): the separations passed
 };
 
 template <typename T>
@@ -23,8 +24,8 @@ class RightHandSide {
 
   StateVector<T> operator()(double t, const StateVector<T>& y) {
     ++*evaluations_;
-    return CalcTimeDerivatives<T>(model_, T(t), y, nullptr, nullptr, phase.aero,
-                                   phase.constraint);
+    return CalcTimeDerivatives<T>(model_.Stage(phase.stage), T(t), y, nullptr, nullptr,
+                                   phase.aero, phase.constraint);
   }
 
   const Model<T>& model() const { return model_; }

@@ -11,6 +11,7 @@ const char* ToString(SimulationStatus status) {
     case SimulationStatus::kOutsideAtmosphereModel: return "outside_atmosphere_model";
     case SimulationStatus::kInterrupted: return "interrupted";
     case SimulationStatus::kTimeLimit: return "time_limit";
+    case SimulationStatus::kSeparationOnLauncher: return "separation_on_launcher";
   }
   return "unknown";
 }

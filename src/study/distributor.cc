@@ -1,6 +1,7 @@
 #include "sixdof/study/distributor.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "study/distributor_internal.h"
@@ -232,6 +233,17 @@ class LocalDistributor final : public Distributor {
 };
 
 }  // namespace
+
+namespace detail {
+
+bool LaunchedByMpiLauncher() {
+  bool launched = false;
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+    launched = launched || std::getenv(v) != nullptr;
+  return launched;
+}
+
+}  // namespace detail
 
 std::unique_ptr<Distributor> MakeLocalDistributor(int threads) {
   return std::make_unique<LocalDistributor>(threads);

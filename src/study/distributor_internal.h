@@ -142,9 +142,13 @@ std::size_t DrainOnCoordinator(Inbox& inbox, BlockFeed& feed, const SampleDone& 
 /// Throws std::invalid_argument for block 0 or threads < 1.
 void CheckArguments(std::size_t block, int threads);
 
+/// Whether an MPI launcher (mpirun, srun, ...) started this process: its environment variables.
+bool LaunchedByMpiLauncher();
+
 #if SIXDOF_WITH_MPI
 /// The MPI distributor, or null when the process was not launched by an MPI launcher or runs
-/// alone (src/study/mpi_distributor.cc).
+/// alone (src/study/mpi_distributor.cc; the sixdof command's forwarder loads the module only
+/// when launched, src/cli/lazy_backends.cc).
 std::unique_ptr<Distributor> MakeMpiDistributor(int threads);
 /// MPI_Finalize if MakeMpiDistributor called MPI_Init_thread; idempotent.
 void FinalizeMpi();

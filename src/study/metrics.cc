@@ -118,8 +118,8 @@ T ConditionSignal(std::string_view s, const FlightCondition<T>& fc, const Trajec
 
 template <typename T>
 T LinearAeroSignal(std::string_view s, const Model<T>& model, const FlightCondition<T>& fc,
-                   const T& t) {
-  const LinearAeroCoefficients<T> c = CalcLinearAeroAtCg(model, fc.aero.mach, t);
+                   const TrajectorySample<T>& sample) {  // of the flying stage
+  const auto c = CalcLinearAeroAtCg(model.Stage(sample.stage), fc.aero.mach, sample.time_s);
   if (s == "trim_angle_deg") return c.trim_angle_rad * T(units::kRadToDeg);
   if (s == "amplification") return fc.aero.total_aoa_rad / c.trim_angle_rad;
   // steady_spin_radps: C_l_drive + C_lp p d / (2 V) = 0.
@@ -155,7 +155,7 @@ SignalTable<T> ComputeSignals(const std::set<std::string, std::less<>>& needed,
       std::vector<T>& out = table.values[s];
       switch (SourceOf(s)) {
         case Source::kCondition: out.push_back(ConditionSignal(s, fc, sample)); break;
-        case Source::kLinearAero: out.push_back(LinearAeroSignal(s, model, fc, sample.time_s)); break;
+        case Source::kLinearAero: out.push_back(LinearAeroSignal(s, model, fc, sample)); break;
         case Source::kRow: out.push_back(row[FindOutputColumn(s)]); break;
       }
     }

@@ -159,10 +159,7 @@ class MpiDistributor final : public Distributor {
 }  // namespace
 
 std::unique_ptr<Distributor> MakeMpiDistributor(int threads) {
-  bool launched = false;
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
-    launched = launched || std::getenv(v) != nullptr;
-  if (!launched) return nullptr;
+  if (!LaunchedByMpiLauncher()) return nullptr;
   const std::lock_guard lock(runtime_mutex);
   if (!runtime.ready) {
     int initialized = 0, finalized = 0, provided = MPI_THREAD_SINGLE;

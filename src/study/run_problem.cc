@@ -33,9 +33,10 @@ RunResult RunProblem(const ProblemSpec& spec, const RunOptions& options) {
 
 void AddRunFiles(const ProblemSpec& spec, const RunResult& run, OutputSet* out,
                  std::span<const int> columns) {
-  out->Add("trajectory.csv", FormatTrajectoryCsv(run.scenario.model, run.result, columns));
+  const std::vector<OutputRow<double>> rows = CalcOutputRows(run.scenario.model, run.result);
+  out->Add("trajectory.csv", FormatTrajectoryCsv(run.scenario.model, rows, columns));
   if (run.resonance) out->Add("resonance.csv", FormatResonanceCsv(run.resonance->rows));
-  out->Add("summary.json", FormatSummaryJson(spec, run.scenario, run.result, run.wall_time_s,
+  out->Add("summary.json", FormatSummaryJson(spec, run.scenario, run.result, rows, run.wall_time_s,
                                              run.resonance ? &*run.resonance : nullptr));
   out->Add("problem.resolved.toml", FormatResolvedProblem(spec));
 }

@@ -183,7 +183,8 @@ T ExhaustVelocity(const Motor<T>& motor) {
 
 template <typename T>
 T BurnoutTime(const Motor<T>& motor) {
-  return motor.ignition_time_s + (motor.curve.time_s.empty() ? 0.0 : motor.curve.time_s.back());
+  return motor.ignition_time_s +
+         motor.time_scale * (motor.curve.time_s.empty() ? 0.0 : motor.curve.time_s.back());
 }
 
 double GrainsPropellantMass(const BatesGrains& grains) { return GrainsMassAt(grains, 0.0); }
@@ -200,7 +201,8 @@ template <typename T>
 MotorState<T> EvaluateMotor(const Motor<T>& motor, const T& t, const T& ambient_pressure_pa) {
   const T zero(0.0);
   MotorState<T> state{zero, zero, zero, zero, zero, zero, zero};
-  const CurveSample<T> curve = SampleCurve(motor, T(t - motor.ignition_time_s));
+  CurveSample<T> curve = SampleCurve(motor, T((t - motor.ignition_time_s) / motor.time_scale));
+  curve.thrust_n /= motor.time_scale;  // the impulse is the curve's at tau
   const T scaled = motor.thrust_scale * curve.thrust_n;
   state.thrust_n = scaled;
   if (curve.within && motor.vacuum_thrust && motor.nozzle_exit_area_m2 > 0.0) {

@@ -14,6 +14,7 @@
 #include "support/csv_table.h"
 #include "support/input_messages.h"
 #include "support/run_command.h"
+#include "support/summary_events.h"
 #include "support/temp_dir.h"
 
 namespace sixdof::testing {
@@ -174,14 +175,6 @@ TEST(PoweredCliTest, PoweredRunWritesEventsAndMassColumns) {
   const std::vector<double>& thrust = t.Column("thrust_n");
   EXPECT_NEAR(*std::max_element(thrust.begin(), thrust.end()), 400.0, 1e-9);  // sampled at 0.1 s
   EXPECT_EQ(thrust.back(), 0.0);
-}
-
-/// The "time_s" of the events array's entry named `name` (NaN when absent).
-double EventTime(const std::string& summary, const std::string& name) {
-  const std::size_t at = summary.find("\"name\": \"" + name + "\"", summary.find("\"events\": ["));
-  if (at == std::string::npos) return NAN;
-  const std::size_t time = summary.find("\"time_s\":", at);
-  return std::stod(summary.substr(summary.find(':', time) + 1));
 }
 
 TEST(PoweredCliTest, EventsComeInFlightOrderAndApogeeIsTheFlightsHighestPoint) {

@@ -51,7 +51,8 @@ if(STEP STREQUAL "install")
     set(config_args --config ${CONFIG})
   endif()
   run(out ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} ${config_args})
-  foreach(file ${LIBDIR}/libsixdof.a ${BINDIR}/sixdof ${LIBDIR}/cmake/sixdof/sixdofConfig.cmake
+  foreach(file ${LIBDIR}/libsixdof.a ${BINDIR}/sixdof ${LIBDIR}/sixdof/sixdof_backends.so
+               ${LIBDIR}/cmake/sixdof/sixdofConfig.cmake
                ${LIBDIR}/cmake/sixdof/sixdofConfigVersion.cmake
                ${LIBDIR}/cmake/sixdof/sixdofTargets.cmake ${DOCDIR}/LICENSE)
     if(NOT EXISTS ${prefix}/${file})

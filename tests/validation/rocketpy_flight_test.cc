@@ -29,6 +29,7 @@
 #include "sixdof/simulation/launch_frame.h"
 #include "sixdof/simulation/output_row.h"
 #include "sixdof/simulation/simulate.h"
+#include "support/problem_derivatives.h"
 #include "support/reference.h"
 
 namespace sixdof {
@@ -97,7 +98,7 @@ FlownCase Fly(const std::string& name, const std::filesystem::path& thrust_csv) 
   int found = 0;
   for (const EventRecord<double>& e : result.events) {
     const OutputRow<double> row =
-        CalcOutputRow(scenario.model, TrajectorySample<double>{e.time_s, e.state, 0.0}, launch);
+        CalcOutputRow(scenario.model, TrajectorySample<double>{e.time_s, e.state, 0.0, e.stage}, launch);
     if (e.name == "rail_exit") flown.rail_exit = row, ++found;
     if (e.name == "burnout_1") flown.burnout = row, ++found;
     if (e.name == "apogee") flown.apogee = row, ++found;
@@ -157,7 +158,7 @@ T ApogeeAltitude(const ProblemSpec& spec, const ParameterSeeds<T>& seeds = {}) {
   EXPECT_NE(apogee, nullptr);
   if (apogee == nullptr) return T(0.0);
   const OutputRow<T> row = CalcOutputRow(
-      scenario.model, TrajectorySample<T>{T(apogee->time_s), apogee->state, 0.0});
+      scenario.model, TrajectorySample<T>{T(apogee->time_s), apogee->state, 0.0, apogee->stage});
   return row[kColAltitude];
 }
 
@@ -172,21 +173,12 @@ TEST(RocketPyFlight, ApogeeDerivativesMatchCentralDifferences) {
   // The inertial position is 6.4e6 m: at the case's 1e-10 the runs' differences over a
   // central difference's 2h would swamp it; 1e-13 leaves 1e-6 m at the apogee.
   spec.integrator.relative_tolerance = spec.integrator.absolute_tolerance = 1e-13;
-  const std::string paths[] = {"motor[1].propellant_mass_kg", "motor[1].thrust_scale"};
-  ParameterSeeds<Jet> seeds;
+  const std::vector<std::string> paths = {"motor[1].propellant_mass_kg", "motor[1].thrust_scale"};
+  const Jet apogee = ApogeeAltitude<Jet>(spec, testing::SeedPaths(spec, paths));
   for (int i = 0; i < 2; ++i) {
-    Jet x(*GetScalar(spec, paths[i]));
-    x.v[i] = 1.0;
-    seeds[paths[i]] = x;
-  }
-  const Jet apogee = ApogeeAltitude<Jet>(spec, seeds);
-  for (int i = 0; i < 2; ++i) {
-    const double x = *GetScalar(spec, paths[i]);
-    const double h = 1e-3 * x;
-    ProblemSpec plus = spec, minus = spec;
-    SetScalar(plus, paths[i], x + h);
-    SetScalar(minus, paths[i], x - h);
-    const double cd = (ApogeeAltitude<double>(plus) - ApogeeAltitude<double>(minus)) / (2.0 * h);
+    const double cd = testing::CentralDifference(
+        spec, paths[i], 1e-3 * *GetScalar(spec, paths[i]),
+        [](const ProblemSpec& p) { return ApogeeAltitude<double>(p); });
     // Truncation h^2 f'''/6 ~ 1e-7 relative; the runs' differences (~1e-6 m) over 2h
     // add ~1e-6 relative (measured: 4e-7 and 2e-7): 1e-5 of the derivative.
     std::printf("[ rocketpy ] d apogee / d %s: AD %.9g, central difference %.9g\n",

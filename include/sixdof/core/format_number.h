@@ -7,4 +7,7 @@ namespace sixdof {
 
 std::string FormatNumber(double value);
 
+/// Appends FormatNumber(value) to `out` (no temporary string: trajectory.csv's numbers).
+void AppendNumber(double value, std::string* out);
+
 }  // namespace sixdof

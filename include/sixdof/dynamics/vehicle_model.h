@@ -2,6 +2,8 @@
 // Everything the equations of motion need, immutable during a simulation: environment
 // (double data) and vehicle (T where a parameter may carry derivatives).
 
+#include <vector>
+
 #include "sixdof/environment/atmosphere.h"
 #include "sixdof/environment/earth.h"
 #include "sixdof/environment/wind.h"
@@ -27,8 +29,18 @@ struct Model {
   Propulsion<T> propulsion;  ///< motors and the dry vehicle (issue #13); empty: unpowered
   Launcher<T> launcher;      ///< absent (length 0): free flight from the start
   BodyAxes body_axes = BodyAxes::kRolling;
+  /// Staging (issue #13 item 4): upper_stages[j] is the vehicle after separation j + 1 at
+  /// separation_times_s[j] (increasing), each a whole model with this one's environment (and
+  /// no launcher). Empty: a single stage. The flight phase's stage index selects the model.
+  std::vector<Model<T>> upper_stages;
+  std::vector<T> separation_times_s;
 
   bool powered() const { return !propulsion.empty(); }
+  bool staged() const { return !upper_stages.empty(); }
+  /// The model of stage index s: 0 this one (the launch vehicle), s > 0 upper_stages[s - 1].
+  const Model<T>& Stage(int s) const {
+    return s == 0 ? *this : upper_stages[static_cast<std::size_t>(s - 1)];
+  }
   double k() const { return body_axes == BodyAxes::kRolling ? 1.0 : 0.0; }
 };
 

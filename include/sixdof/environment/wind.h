@@ -4,7 +4,9 @@
 // (the direction the air moves toward) or, as the report does, as speed and "from" azimuth,
 // each tabulated in altitude and interpolated separately with the report's linear
 // inter/extrapolation (the two give different winds between breakpoints when the azimuth
-// turns). A constant wind is a table with one value everywhere.
+// turns). A constant wind is a table with one value everywhere. A sounding's winds
+// (problem wind.model = "sounding") are north/east tables that hold their end values outside
+// the breakpoints instead (no extrapolation above a balloon's last wind).
 
 #include "sixdof/core/eigen_types.h"
 #include "sixdof/math/linear_table_1d.h"
@@ -17,6 +19,8 @@ struct WindModel {
   bool speed_azimuth = false;
   LinearTable1D first;  ///< empty: no wind
   LinearTable1D second;
+  /// true: outside the breakpoints the end values are held; false: linear extrapolation.
+  bool hold_outside = false;
 
   /// Constant wind of `speed` blowing FROM `from_azimuth` (clockwise from north).
   static WindModel FromSpeedAndAzimuth(double speed_mps, double from_azimuth_rad);

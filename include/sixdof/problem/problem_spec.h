@@ -51,9 +51,27 @@ struct EarthSpec {
   std::optional<double> surface_gravity_mps2;
 };
 
+/// [atmosphere.sounding]: the levels of a measured sounding (environment/sounding.h), SI, read
+/// from `file` (CSV or University of Wyoming TEXT:LIST, problem/weather_files.h) into the
+/// arrays or given inline; problem.resolved.toml holds them inline. Heights are geopotential.
+struct SoundingSpec {
+  std::string file;    ///< input only
+  std::string format;  ///< input only: "csv", "wyoming"; "" = from the file's content
+  std::string source;  ///< the file read ("" inline): a comment of the resolved copy
+  double blend_depth_m = 5000.0;  ///< blending layer into US 1976 above the top (m')
+  std::vector<double> geopotential_height_m;  ///< strictly increasing
+  std::vector<double> pressure_pa;            ///< > 0, strictly decreasing
+  std::vector<double> temperature_k;          ///< > 0
+  std::vector<double> vapour_pressure_pa;     ///< empty (dry) or one per level, in [0, p)
+  /// The levels that have a wind (a subset of the levels, or inline any heights).
+  std::vector<double> wind_geopotential_height_m;
+  std::vector<double> wind_speed_mps;
+  std::vector<double> wind_direction_deg;  ///< from which it blows, clockwise from north
+};
+
 /// [atmosphere]
 struct AtmosphereSpec {
-  std::string model = "us1976";  ///< "us1976", "ardc1959" or "constant"
+  std::string model = "us1976";  ///< "us1976", "ardc1959", "constant" or "sounding"
   // model = "constant":
   double density_kgpm3 = 1.225;
   double speed_of_sound_mps = 340.294;
@@ -61,11 +79,15 @@ struct AtmosphereSpec {
   double temperature_k = 288.15;
   /// D(h): rho = rho_A (1 + D), eq 21; one axis "altitude_m". Absent: D = 0.
   std::optional<TableSpec> density_deviation;
+  /// model = "sounding": [atmosphere.sounding]. Absent for the other models.
+  std::optional<SoundingSpec> sounding;
 };
 
 /// [wind]: horizontal wind relative to the Earth, a function of altitude only (report eq 16).
 struct WindSpec {
-  std::string model = "none";  ///< "none", "constant" or "table"
+  /// "none", "constant", "table" or "sounding" (the winds of [atmosphere.sounding], as north
+  /// and east components linear between its levels, held constant above the last)
+  std::string model = "none";
   // model = "constant": either speed and "from" azimuth (report A_W: the direction, clockwise
   // from north, from which the wind blows) or north/east components (toward which it blows).
   std::optional<double> speed_mps;
@@ -74,7 +96,10 @@ struct WindSpec {
   std::optional<double> east_mps;
   // model = "table": altitude breakpoints (strictly increasing) and, per breakpoint, either
   // speed_mps_table + from_azimuth_deg_table or north_mps_table + east_mps_table. Linear
-  // interpolation inside, linear extrapolation outside (the report's FROMRA).
+  // interpolation inside, linear extrapolation outside (the report's FROMRA). Or read from
+  // `file` (input only: CSV with altitude_m and speed_mps + from_azimuth_deg or north_mps +
+  // east_mps columns) into these arrays.
+  std::string file;
   std::vector<double> altitude_m;
   std::vector<double> speed_mps_table;
   std::vector<double> from_azimuth_deg_table;
@@ -105,8 +130,16 @@ struct MotorSpec {
   std::string thrust_file;  ///< input only: its points are written back inline
   std::vector<double> time_s;    ///< from ignition, strictly increasing
   std::vector<double> thrust_n;  ///< >= 0
-  double ignition_time_s = 0.0;
+  double ignition_time_s = 0.0;  ///< stage 1; an upper stage's motor: ignition_delay_s
+  /// The stage the motor belongs to: 1 (default) the launch vehicle's first stage, dropped at
+  /// the first separation; k > 1 the stage of upper_stage[k-1], carried until separation k.
+  std::optional<int> stage;
+  /// An upper stage's motor: ignition this long after the separation that starts its stage.
+  std::optional<double> ignition_delay_s;
   double thrust_scale = 1.0;
+  /// The curve flown in this time at the same impulse (thrust x curve end / burn_time_s);
+  /// default: the curve's own end.
+  std::optional<double> burn_time_s;
   std::optional<double> propellant_mass_kg;  ///< default: the grains' mass
   std::optional<double> exhaust_velocity_mps;  ///< default: total impulse / propellant mass
   double nozzle_exit_area_m2 = 0.0;
@@ -183,6 +216,21 @@ struct AeroSpec {
   /// Body station of the moment reference point of the coefficients; absent: the CG (as the
   /// report). With motors the CG moves and the moment is transferred to it.
   std::optional<double> moment_reference_station_m;
+};
+
+/// [[upper_stage]]: the vehicle that flies on after a stage separation (issue #13 item 4), in
+/// order: upper_stage[1] is stage 2, the vehicle after the first separation. At separation k
+/// the stage below is dropped (its structure and its motors, those with stage = k) and the
+/// vehicle continues as described here: its dry structure (without the motors of stages
+/// above k), its aerodynamics (tables switch), its motors (stage = k + 1), which ignite
+/// ignition_delay_s after the separation. The separation happens at separation_time_s, or
+/// separation_delay_s after the burnout of the last motor of the dropped stage.
+struct UpperStageSpec {
+  std::optional<double> separation_time_s;
+  std::optional<double> separation_delay_s;
+  VehicleSpec vehicle;
+  AeroSpec aero;
+  int line = 0;  ///< of its [[upper_stage]] header (messages); not written back
 };
 
 /// [initial]
@@ -276,6 +324,7 @@ struct ProblemSpec {
   std::vector<MotorSpec> motors;  ///< [[motor]]
   LauncherSpec launcher;
   AeroSpec aero;
+  std::vector<UpperStageSpec> upper_stages;  ///< [[upper_stage]]
   InitialSpec initial;
   DynamicsSpec dynamics;
   IntegratorSpec integrator;

@@ -28,6 +28,9 @@ std::vector<std::string> TableAxisNames(std::string_view section);
 const TableSpec* FindTable(const ProblemSpec& spec, std::string_view section);
 /// The TableSpec of a section, created empty if absent.
 TableSpec& TableFor(ProblemSpec& spec, std::string_view section);
+/// The same for an [[upper_stage]] (its aero.* sections only).
+const TableSpec* FindTable(const UpperStageSpec& stage, std::string_view section);
+TableSpec& TableFor(UpperStageSpec& stage, std::string_view section);
 
 /// Whether `path` is "<table section>.scale", "<table section>.constant" or
 /// "<table section>.values[k]" (k a non-negative integer; range checked on use).
@@ -36,10 +39,13 @@ bool IsTableScalarPath(std::string_view path);
 std::optional<std::pair<std::string, std::size_t>> ParseTableValuePath(std::string_view path);
 /// "<section>.values[k]".
 std::string TableValuePath(std::string_view section, std::size_t k);
-/// Value of a table scalar path (nullopt for a constant that is not set or a missing table).
-std::optional<double> GetTableScalar(const ProblemSpec& spec, std::string_view path);
+/// Value of a table scalar path (nullopt for a constant that is not set or a missing table)
+/// of a ProblemSpec or an UpperStageSpec (the path relative to it: "aero.cx.scale").
+template <class Owner>
+std::optional<double> GetTableScalar(const Owner& spec, std::string_view path);
 /// Sets a table scalar; "<t>.scale" and "<t>.values[k]" require the table to exist and k to
 /// be in range (InputError otherwise).
-void SetTableScalar(ProblemSpec& spec, std::string_view path, double value);
+template <class Owner>
+void SetTableScalar(Owner& spec, std::string_view path, double value);
 
 }  // namespace sixdof

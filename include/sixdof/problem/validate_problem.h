@@ -24,7 +24,9 @@ namespace sixdof {
 /// the Earth (radius_m, semi_major_axis_m, gm_m3ps2 > 0, 0 <= flattening < 1,
 /// surface_gravity_mps2 > 0 when set); the constant atmosphere (density, pressure >= 0,
 /// speed of sound, temperature > 0); |latitude| <= 90 deg, altitude > -5000 m;
-/// orthogonality_iterations >= 0.
+/// orthogonality_iterations >= 0; the weather input ([atmosphere.sounding] exactly with
+/// atmosphere.model = "sounding", its levels by key and element, wind.model = "sounding" only
+/// with a sounding that has winds, a start at or above its lowest level).
 void ValidateProblem(const ProblemSpec& spec);
 
 /// ValidateProblem for a problem read from a subtree of another file (ReadProblemTree): the

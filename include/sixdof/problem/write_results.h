@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "sixdof/problem/problem_spec.h"
+#include "sixdof/simulation/output_row.h"
 #include "sixdof/simulation/scenario.h"
 #include "sixdof/simulation/simulation_result.h"
 
@@ -19,6 +21,10 @@ struct ResonanceReport;  // analysis/resonance_report.h
 /// given (`sixdof run --columns`).
 std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResult<double>& result,
                                 std::span<const int> columns = {});
+/// The same from the flight's rows, CalcOutputRows(model, result), computed once by a caller
+/// that also writes summary.json.
+std::string FormatTrajectoryCsv(const Model<double>& model, const std::vector<OutputRow<double>>& rows,
+                                std::span<const int> columns = {});
 
 /// Status, termination, final state, peak total angle of attack, the flight's figures
 /// (simulation/flight_summary.h: flight_time_s, apogee {time_s, altitude_m, downrange_m},
@@ -30,6 +36,11 @@ std::string FormatTrajectoryCsv(const Model<double>& model, const SimulationResu
 /// (analysis/resonance_report.h) before "integrator".
 std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
                               const SimulationResult<double>& result, double wall_time_s,
+                              const ResonanceReport* resonance = nullptr);
+/// The same with the flight's rows, CalcOutputRows(scenario.model, result), given.
+std::string FormatSummaryJson(const ProblemSpec& spec, const Scenario<double>& scenario,
+                              const SimulationResult<double>& result,
+                              const std::vector<OutputRow<double>>& rows, double wall_time_s,
                               const ResonanceReport* resonance = nullptr);
 
 }  // namespace sixdof

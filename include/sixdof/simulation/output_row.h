@@ -29,6 +29,8 @@
 // thrust_n (the motors' thrust magnitudes summed), mass_kg, cg_station_m (body station of
 // the centre of mass), inertia_x/y/z_kgm2 (about the CG); without motors the constant mass
 // properties and cg_station_m = 0. force_body_* and moment_body_* stay the aerodynamic loads.
+// stage (a staged problem only): the flying stage, 1 the launch vehicle; each row's
+// quantities are those of that stage (its mass properties, aerodynamics and CG).
 
 #include <array>
 #include <string_view>
@@ -53,12 +55,14 @@ enum OutputColumn : int {
   kColRollNonrolling, kColDensity, kColPressure, kColTemperature, kColSpeedOfSound,
   kColGravity, kColAeroRollRate, kColRangeLongitudinal, kColRangeLatitudinal, kColStep,
   kColLaunchNorth, kColLaunchEast, kColLaunchUp, kColDownrange, kColCrossrange, kColGroundRange,
-  kColThrust, kColMass, kColCgStation, kColInertiaX, kColInertiaY, kColInertiaZ,
+  kColThrust, kColMass, kColCgStation, kColInertiaX, kColInertiaY, kColInertiaZ, kColStage,
   kNumOutputColumns
 };
 
 /// The columns a problem without motors writes by default (those before kColThrust).
 inline constexpr int kNumUnpoweredOutputColumns = kColThrust;
+/// ... a problem with motors and no staging (those before kColStage).
+inline constexpr int kNumSingleStageOutputColumns = kColStage;
 
 /// Column names in OutputColumn order (snake_case with unit suffix).
 const std::array<std::string_view, kNumOutputColumns>& OutputColumnNames();

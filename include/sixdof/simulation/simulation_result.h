@@ -17,6 +17,7 @@ enum class SimulationStatus {
   kOutsideAtmosphereModel, ///< the vehicle left the altitude range of the atmosphere model
   kInterrupted,            ///< SIGINT/SIGTERM with IntegratorOptions::stop_on_interrupt
   kTimeLimit,              ///< IntegratorOptions::max_wall_time_s exceeded
+  kSeparationOnLauncher,   ///< a stage separated before the vehicle had left its launcher
 };
 
 enum class TerminationReason {
@@ -42,6 +43,7 @@ struct TrajectorySample {
   T time_s;
   StateVector<T> state;
   double step_s;  ///< the integration step in use when the sample was taken
+  int stage = 0;  ///< the flying stage's index (Model::Stage; 0 without staging)
 };
 
 /// A switching event of the run (a powered vehicle's ignition, burnout, rail exit, apogee):
@@ -51,6 +53,7 @@ struct EventRecord {
   std::string name;  ///< "rail_exit", "ignition_1", "burnout_1", "apogee"
   double time_s;
   StateVector<T> state;
+  int stage = 0;  ///< the stage flying just before the event (Model::Stage)
 };
 
 template <typename T>

@@ -15,7 +15,10 @@
 //   m_p(t) = m_p0 - I(t) / v_e,   I(t) = integral of F_curve from ignition,
 // a closed form (no extra state): never below zero. thrust_scale is a specific-impulse scale:
 // it multiplies the thrust, not the mass flow, so the propellant still burns out at the
-// curve's end and every quantity is smooth in it.
+// curve's end and every quantity is smooth in it. time_scale k (the problem's burn_time_s over
+// the curve's end) flies the curve in k times its time at 1/k its thrust: the same impulse and
+// propellant, burnt faster or slower (a warm or a cold grain): F(t) = F_curve(tau) / k,
+// I(t) = I_curve(tau), tau = (t - t_ignition) / k.
 
 #include <optional>
 #include <vector>
@@ -56,6 +59,7 @@ struct Motor {
   std::vector<double> impulse_ns;
   T ignition_time_s = T(0.0);  ///< absolute time of ignition
   T thrust_scale = T(1.0);     ///< multiplies the thrust (not the mass flow)
+  T time_scale = T(1.0);       ///< the curve's time axis: burn time = time_scale x its end
   /// Propellant at ignition. With grains, problem loading sets it from their geometry
   /// unless given; a different mass scales the grains' density (their geometry at mass m_p
   /// is that of the unscaled grains at m_p m_g / m_p0).

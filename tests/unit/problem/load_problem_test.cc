@@ -167,7 +167,8 @@ TEST(LoadProblem, UnknownSectionListsSectionsAndSuggestsTheNearest) {
   EXPECT_EQ(issue.Format(),
             "case.toml:10: atmosphre = [atmosphre]: expected a section: one of [problem], "
             "[earth], [atmosphere], [wind], [vehicle], [launcher], [aero], [initial], "
-            "[dynamics], [integrator], [output], [termination], [analysis], [[motor]]; did you "
+            "[dynamics], [integrator], [output], [termination], [analysis], [[motor]], "
+      "[[upper_stage]]; did you "
             "mean [atmosphere]?");
 }
 

@@ -84,7 +84,9 @@ TEST(WriteProblem, EverySectionInSpecOrderWithEveryKey) {
     const bool written =
         section.find("\n" + std::string(key.Name()) + " = ") != std::string::npos ||
         section.starts_with(std::string(key.Name()) + " = ");
-    EXPECT_EQ(written, !key.optional) << key.path;
+    // Optional keys are written only when set, input-only keys (a file read into the arrays
+    // the copy holds: wind.file) never.
+    EXPECT_EQ(written, !key.optional && key.get != nullptr) << key.path;
   }
 }
 
@@ -162,6 +164,7 @@ ProblemSpec EveryKeySet() {
   std::size_t i = 0;
   for (const KeyInfo& key : ProblemKeys()) {
     ++i;
+    if (key.get == nullptr) continue;  // input only (wind.file): its file is read at loading
     const double number = AwkwardDoubles()[i % AwkwardDoubles().size()];
     const InputValue current = key.get(&spec);
     InputValue value;
@@ -199,9 +202,11 @@ ProblemSpec EveryKeySet() {
 
 TEST(WriteProblem, RoundTripWithEveryKeySet) {
   const ProblemSpec spec = EveryKeySet();
-  // Every key is exercised (except strings with a single allowed value).
+  // Every key is exercised (except strings with a single allowed value and input-only keys).
   std::size_t single_valued = 0;
-  for (const KeyInfo& key : ProblemKeys()) single_valued += key.rule.allowed.size() == 1 ? 1 : 0;
+  for (const KeyInfo& key : ProblemKeys()) {
+    single_valued += key.rule.allowed.size() == 1 || key.get == nullptr ? 1 : 0;
+  }
   EXPECT_EQ(DifferingKeys(spec, ProblemSpec()).size(), ProblemKeys().size() - single_valued);
   EXPECT_EQ(Join(RoundTripDifferences(spec)), "");
 }

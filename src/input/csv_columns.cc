@@ -1,0 +1,170 @@
+#include "sixdof/input/csv_columns.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+#include <utility>
+
+#include "sixdof/core/error.h"
+
+namespace sixdof {
+namespace {
+
+constexpr std::size_t kMaxIssues = 20;
+
+std::string Trim(std::string_view s) {
+  const std::size_t first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return "";
+  const std::size_t last = s.find_last_not_of(" \t");
+  return std::string(s.substr(first, last - first + 1));
+}
+
+/// Cells of a CSV line: separated by commas outside double quotes, trimmed, quotes removed
+/// ("" inside quotes is one quote).
+std::vector<std::string> SplitCsv(std::string_view line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(Trim(cell));
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  cells.push_back(Trim(cell));
+  return cells;
+}
+
+/// A header cell that can be a column name: letters, digits and '_', at most 64 characters.
+bool LooksLikeColumnName(const std::string& cell) {
+  return !cell.empty() && cell.size() <= 64 &&
+         std::all_of(cell.begin(), cell.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+}
+
+bool Skipped(std::string_view line) {
+  const std::string t = Trim(line);
+  return t.empty() || t[0] == '#';
+}
+
+/// The header line and the column of each request (npos: absent).
+std::vector<std::size_t> ReadHeader(const std::vector<std::string_view>& lines,
+                                    const std::string& file, const std::string& key_prefix,
+                                    const std::vector<CsvColumnRequest>& requests,
+                                    std::size_t* index, CsvColumns* out) {
+  while (*index < lines.size() && Skipped(lines[*index])) ++*index;
+  if (*index == lines.size()) {
+    throw InputError(InputIssue{file, key_prefix, 0, "",
+                                "a header line naming the columns (the file has none)"});
+  }
+  out->header_line = static_cast<int>(*index) + 1;
+  out->header = SplitCsv(lines[*index]);
+  const std::vector<std::string>& cells = out->header;
+  std::vector<std::size_t> column(requests.size(), std::string::npos);
+  std::vector<InputIssue> issues;
+  for (std::size_t w = 0; w < requests.size(); ++w) {
+    const std::string& name = requests[w].name;
+    const std::string key = key_prefix + " column " + name;
+    const auto earlier = requests.begin() + static_cast<long>(w);
+    if (std::find_if(requests.begin(), earlier, [&](const CsvColumnRequest& r) {
+          return r.name == name;
+        }) != earlier) {
+      issues.push_back({file, key, out->header_line, name,
+                        "distinct axis and value columns (" + name + " is named twice)"});
+      continue;
+    }
+    const auto first = std::find(cells.begin(), cells.end(), name);
+    if (first == cells.end()) {
+      if (!requests[w].required) continue;
+      issues.push_back({file, key, out->header_line, "",
+                        "a column named '" + name + "' in the header (" + DescribeCsvHeader(cells) + ")"});
+    } else if (std::find(first + 1, cells.end(), name) != cells.end()) {
+      issues.push_back({file, key, out->header_line, name,
+                        "a column name given once in the header (" + DescribeCsvHeader(cells) + ")"});
+    } else {
+      column[w] = static_cast<std::size_t>(first - cells.begin());
+    }
+  }
+  if (!issues.empty()) throw InputError(std::move(issues));
+  return column;
+}
+
+}  // namespace
+
+bool ParseFiniteNumber(std::string_view s, double* out) {
+  if (s.size() > 1 && s.front() == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+std::string DescribeCsvHeader(const std::vector<std::string>& header) {
+  if (!std::all_of(header.begin(), header.end(), LooksLikeColumnName)) {
+    return "the first line is not a header of column names: is this a CSV table?";
+  }
+  std::string text = "columns: ";
+  for (std::size_t i = 0; i < header.size(); ++i) text += (i > 0 ? ", " : "") + header[i];
+  return text;
+}
+
+CsvColumns ReadCsvColumns(const std::vector<std::string_view>& lines, const std::string& file,
+                          const std::string& key_prefix,
+                          const std::vector<CsvColumnRequest>& requests, std::size_t max_rows) {
+  CsvColumns out;
+  std::size_t index = 0;
+  const std::vector<std::size_t> column =
+      ReadHeader(lines, file, key_prefix, requests, &index, &out);
+  for (std::size_t c : column) out.present.push_back(c != std::string::npos);
+  std::vector<InputIssue> issues;
+  for (std::size_t li = index + 1; li < lines.size() && issues.size() < kMaxIssues; ++li) {
+    if (Skipped(lines[li])) continue;
+    const int line = static_cast<int>(li) + 1;
+    if (out.rows() == max_rows) {
+      throw InputError(InputIssue{file, key_prefix, line, "",
+                                  "a file of at most " + std::to_string(max_rows) +
+                                      " data rows (--max-table-points raises the limit)"});
+    }
+    const std::vector<std::string> cells = SplitCsv(lines[li]);
+    if (cells.size() != out.header.size()) {
+      issues.push_back({file, key_prefix + " row", line, std::to_string(cells.size()) + " cells",
+                        std::to_string(out.header.size()) + " cells, as in the header on line " +
+                            std::to_string(out.header_line)});
+      continue;
+    }
+    out.row_lines.push_back(line);
+    for (std::size_t w = 0; w < requests.size(); ++w) {
+      double v = std::nan("");
+      if (column[w] != std::string::npos) {
+        const std::string& cell = cells[column[w]];
+        const bool blank = cell.empty() && requests[w].blank_allowed;
+        if (!blank && !ParseFiniteNumber(cell, &v)) {
+          issues.push_back({file, key_prefix + " column " + requests[w].name, line, cell,
+                            requests[w].blank_allowed ? "a finite number, or nothing (not given)"
+                                                      : "a finite number"});
+        }
+      }
+      out.values.push_back(v);
+    }
+  }
+  if (!issues.empty()) throw InputError(std::move(issues));
+  return out;
+}
+
+}  // namespace sixdof
