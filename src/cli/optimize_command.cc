@@ -11,6 +11,8 @@
 
 #include "cli/default_threads.h"
 #include "cli/exit_codes.h"
+#include "cli/gnuplot_runner.h"
+#include "cli/plot_optimization.h"
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/output_set.h"
@@ -153,7 +155,8 @@ void PrintValidation(const RobustValidation& v) {
 
 /// The printed summary: status, before/after of every term, the optimum, the validation.
 void PrintSummary(const DesignProblem& problem, const OptimizationResult& result, const OptimizationReport& report,
-                  double wall, const std::filesystem::path& out, const RobustValidation* validation) {
+                  double wall, const std::filesystem::path& out, const RobustValidation* validation,
+                  bool plots) {
   const OptimizationSpec& spec = problem.spec();
   const FlightReport& before = report.before;
   const FlightReport& after = report.after;
@@ -199,9 +202,10 @@ void PrintSummary(const DesignProblem& problem, const OptimizationResult& result
     std::cout << "\n";
   }
   std::cout << "  results: " << out.string()
-            << "/{optimization.json,optimization.csv,optimum.toml,trajectory.csv,summary.json}\n"
-            << "  plots:   " << (out / "plots").string() << "/{total_aoa.svg,convergence.svg"
-            << (validation ? ",validation.svg" : "") << "}\n";
+            << "/{optimization.json,optimization.csv,optimum.toml,trajectory.csv,summary.json}\n";
+  if (plots)
+    std::cout << "  plots:   " << (out / "plots").string() << "/{total_aoa,convergence"
+              << (validation ? ",validation" : "") << ",trajectory,speed,spin}.{png,svg}\n";
   if (validation) PrintValidation(*validation);
 }
 
@@ -247,6 +251,7 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
                   "result is the same bit for bit)")
       ->check(CLI::Range(1, 1024));
   AddBaseSetOption(cmd, options.set_overrides);
+  cmd->add_flag("--no-plots", options.no_plots, "Do not run gnuplot (sixdof plot DIR draws them later)");
   cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
   AddInputPolicyFlags(cmd, options.input);
 }
@@ -332,9 +337,13 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   try {
     const OptimizationReport report = AddOptimizationFiles(problem, result, &*files, validation ? &*validation : nullptr);
     files->Commit();
+    const bool plots =
+        !options.no_plots &&
+        DrawPlotsAfter("optimize", [&] { return RunOptimizationPlots(out, "", "gnuplot", /*quiet=*/true); },
+                       options.quiet) == kExitOk;
     if (!options.quiet) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-      PrintSummary(problem, result, report, wall, out, validation ? &*validation : nullptr);
+      PrintSummary(problem, result, report, wall, out, validation ? &*validation : nullptr, plots);
     }
   } catch (...) {
     failure = std::current_exception();

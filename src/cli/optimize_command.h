@@ -1,6 +1,6 @@
 #pragma once
 // `sixdof optimize OPTIMIZE.toml [--out DIR] [--algorithm NAME] [--check-gradient]
-//  [--polish NAME|none] [--multistart N] [--seed S] [--set key.path=value]... [--quiet]`
+//  [--polish NAME|none] [--multistart N] [--seed S] [--set key.path=value]... [--no-plots] [--quiet]`
 
 #include <string>
 #include <vector>
@@ -27,6 +27,7 @@ struct OptimizeOptions {
   long samples = -1;             ///< --samples: [dispersion] samples
   long validation_samples = -1;  ///< --validation-samples
   std::vector<std::string> set_overrides;
+  bool no_plots = false;  ///< --no-plots: no gnuplot figures in plots/
   bool quiet = false;
 };
 

@@ -1,5 +1,7 @@
 #include "cli/plot_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -11,9 +13,11 @@
 #include "cli/gnuplot_runner.h"
 #include "cli/plot_fit.h"
 #include "cli/plot_montecarlo.h"
+#include "cli/plot_optimization.h"
 #include "cli/plot_scripts.h"
 #include "cli/result_text.h"
 #include "sixdof/core/error.h"
+#include "sixdof/core/format_number.h"
 
 namespace sixdof::cli {
 namespace {
@@ -29,42 +33,19 @@ std::string ReadText(const fs::path& path) {
   return s.str();
 }
 
-/// The 1-based columns of trajectory.csv that the plots use, from its header line.
-TrajectoryColumns ReadTrajectoryColumns(const fs::path& path) {
-  const std::vector<std::string> names =
-      ReadCsvHeader(path, "a trajectory.csv written by sixdof run (empty or unreadable)");
-  TrajectoryColumns columns;
-  std::vector<InputIssue> issues;
-  const auto find = [&](const char* name, int* column) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == name) *column = static_cast<int>(i) + 1;
-    if (*column == 0)
-      issues.push_back({path.string(), name, 1, "",
-                        "a column of that name in the header (trajectory.csv of sixdof run)"});
-  };
-  find("time_s", &columns.time);
-  find("total_aoa_deg", &columns.total_aoa);
-  find("aoa_deg", &columns.aoa);
-  find("sideslip_deg", &columns.sideslip);
-  if (!issues.empty()) throw InputError(issues);
-  return columns;
-}
-
-
-/// The problem name from summary.json ("problem": "..."), else the folder's name. It is a
-/// gnuplot argument, never script text.
-std::string RunName(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  const std::string key = "\"problem\": \"";
-  for (std::string line; in && std::getline(in, line);) {
-    const std::size_t at = line.find(key);
-    if (at == std::string::npos) continue;
-    const auto name = JsonString(line, at + key.size());
-    if (name && !name->empty()) return *name;
+/// The fewest output samples per cycle of the rosette's fastest rotation (either mode's
+/// frequency, or the spin that turns the trim arm) along the flight, with its row; +inf when
+/// no two rows give one. Below ~16 the rosette's loops alias into polygons.
+std::pair<double, const ResonanceRow*> FewestSamplesPerCycle(const std::vector<ResonanceRow>& rows) {
+  std::pair<double, const ResonanceRow*> fewest{INFINITY, nullptr};
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double dt = rows[i][kResTime] - rows[i - 1][kResTime];
+    double w = 0.0;
+    for (ResonanceColumn c : {kResFastFrequency, kResSlowFrequency, kResSpin})
+      if (std::isfinite(rows[i][c])) w = std::max(w, std::abs(rows[i][c]));
+    if (dt > 0.0 && w > 0.0 && 2.0 * M_PI / (w * dt) < fewest.first) fewest = {2.0 * M_PI / (w * dt), &rows[i]};
   }
-  fs::path normal = fs::absolute(dir).lexically_normal();
-  if (normal.filename().empty()) normal = normal.parent_path();
-  return normal.filename().string();
+  return fewest;
 }
 
 }  // namespace
@@ -72,8 +53,10 @@ std::string RunName(const fs::path& dir) {
 void SetUpPlotCommand(CLI::App& app, PlotOptions& options) {
   CLI::App* plot = app.add_subcommand(
       "plot", "Draw a result folder of `sixdof run` with gnuplot (PNG and SVG): total angle of "
-              "attack with the resonance crossings, the resonance diagram, the alpha-beta rosette. "
-              "Also the folders of `sixdof fit` (measured against fitted, residuals) and of "
+              "attack with the resonance crossings, the resonance diagram, the alpha-beta rosette, "
+              "altitude against downrange, Mach number and airspeed, spin rate. Also the folders "
+              "of `sixdof optimize` (initial design against optimum, convergence, validation), "
+              "of `sixdof fit` (measured against fitted, residuals) and of "
               "`sixdof montecarlo` (impact dispersion with its ellipses, and per metric the "
               "histogram, running mean and most influential input).");
   plot->add_option("result_dir", options.result_dir,
@@ -94,8 +77,10 @@ int RunPlotCommand(const PlotOptions& options) {
   if (IsFitResultDir(dir)) return RunFitPlots(dir, options.out_dir, options.gnuplot, options.quiet);
   if (IsMonteCarloResultDir(dir))
     return RunMonteCarloPlots(dir, options.out_dir, options.gnuplot, options.quiet);
+  if (IsOptimizationResultDir(dir))
+    return RunOptimizationPlots(dir, options.out_dir, options.gnuplot, options.quiet);
   PlotInput input;
-  input.title = RunName(dir);
+  input.title = ResultName(dir, "summary.json", "problem");
   input.trajectory = fs::absolute(dir / "trajectory.csv");
   if (!fs::is_regular_file(input.trajectory))
     throw InputError(InputIssue{input.trajectory.string(), "", 0, "",
@@ -113,6 +98,11 @@ int RunPlotCommand(const PlotOptions& options) {
   const int code = RunGnuplotScripts(options.gnuplot, out, MakePlotScripts(input, out), options.quiet);
   if (code != kExitOk) return code;
   if (!options.quiet) {
+    const auto [fewest, row] = FewestSamplesPerCycle(input.rows);
+    if (row != nullptr && fewest < 16.0)
+      std::cout << "sixdof plot: the rosette has " << FormatNumber(std::round(fewest * 10) / 10)
+                << " samples per cycle of its fastest rotation at t = " << FormatNumber((*row)[kResTime])
+                << " s (it draws polygons below ~16): set output.every_s smaller for a smooth rosette\n";
     if (!input.resonance)
       std::cout << "sixdof plot: no resonance.csv in " << dir.string()
                 << ": no resonance marks or diagram (run with --resonance, or set [analysis] "

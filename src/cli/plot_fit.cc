@@ -103,8 +103,9 @@ PlotScript FlightScript(const fs::path& dir, const fs::path& out_dir, const std:
        << "\" noenhanced\n";
   for (int p = 0; p < panels; ++p) {
     const std::string& c = columns[static_cast<std::size_t>(p)];
-    body << "set ylabel word(ARG5, " << p + 1 << ") noenhanced\n";
-    body << (p + 1 == panels ? "set xlabel \"time_s\" noenhanced\n" : "unset xlabel\n");
+    // A trajectory.csv column (IsOutputColumn): its label is script text of known characters.
+    body << "set ylabel \"" << AxisLabel(c) << "\" noenhanced\n";
+    body << (p + 1 == panels ? "set xlabel \"time (s)\"\n" : "unset xlabel\n");
     if (residuals) {
       body << "plot " << data << " skip 1 using 3:" << Select(p + 1, "$8")
            << " with points pointtype 7 pointsize 0.5 linecolor rgb \"" << kMeasured << "\" notitle, "

@@ -13,7 +13,6 @@
 #include "cli/exit_codes.h"
 #include "cli/gnuplot_runner.h"
 #include "cli/plot_montecarlo_data.h"
-#include "cli/process.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
 
@@ -204,7 +203,7 @@ PlotScript HistogramScript(const Files& files, const std::string& ok, const Metr
       << ")**2)/(" << Num(s[2]) << "*sqrt(2*pi)) with lines linewidth 1.5" << Rgb(kBlue)
       << " title \"normal, mean " << Short(s[1]) << ", σ " << Short(s[2]) << "\"";
   return Script(files, "histogram_" + std::to_string(m.index), b.str() + keys.str() + "\n", 1200, 640, {},
-                m.name);
+                AxisLabel(m.name));
 }
 
 PlotScript RunningMeanScript(const Files& files, const Row& header, const Metric& m) {
@@ -234,7 +233,7 @@ PlotScript RunningMeanScript(const Files& files, const Row& header, const Metric
     b << ", \\\n  " << Num(m.stats[1]) << " with lines dashtype 2" << Rgb(kGrey) << " title \"final mean "
       << Short(m.stats[1]) << "\"";
   return Script(files, "running_mean_" + std::to_string(m.index), b.str() + "\n", 1000, 560,
-                files.running_mean, m.name);
+                files.running_mean, AxisLabel(m.name));
 }
 
 PlotScript InfluenceScript(const Files& files, const std::string& ok, const Metric& m) {
@@ -243,7 +242,7 @@ PlotScript InfluenceScript(const Files& files, const std::string& ok, const Metr
     << "noenhanced\nset xlabel ARG6 noenhanced\nset ylabel ARG5 noenhanced\nunset key\n"
     << "plot ARG1 skip 1 using " << Ok(ok, m.input_column) << ":" << m.column << " with points "
     << "pointtype 7 pointsize 0.55" << Rgb(kBlue) << "\n";
-  return Script(files, "influence_" + std::to_string(m.index), b.str(), 1000, 680, {}, m.name, m.input,
+  return Script(files, "influence_" + std::to_string(m.index), b.str(), 1000, 680, {}, AxisLabel(m.name), AxisLabel(m.input),
                 std::isfinite(m.rho) ? Short(m.rho, "%.3f") : "undefined");
 }
 
@@ -304,18 +303,8 @@ int RunMonteCarloPlots(const fs::path& dir, const std::string& out_dir, const st
 }
 
 int WriteMonteCarloPlots(const fs::path& dir, bool quiet) {
-  std::string version;
-  if (RunProgram({"gnuplot", "--version"}, &version) != 0) {
-    const char* line = "montecarlo: gnuplot not found: no plots (apt-get install gnuplot-nox; then sixdof plot DIR)";
-    if (!quiet) std::cerr << line << "\n";
-    return kExitInputError;
-  }
-  try {
-    return RunMonteCarloPlots(dir, "", "gnuplot", /*quiet=*/true);  // montecarlo prints the plots folder
-  } catch (const std::exception& e) {  // the result is written: its plots do not fail the command
-    std::cerr << "montecarlo: no plots: " << e.what() << "\n";
-    return dynamic_cast<const InputError*>(&e) ? kExitInputError : kExitFailure;
-  }
+  // montecarlo prints the plots folder itself
+  return DrawPlotsAfter("montecarlo", [&] { return RunMonteCarloPlots(dir, "", "gnuplot", /*quiet=*/true); }, quiet);
 }
 
 }  // namespace sixdof::cli

@@ -1,5 +1,7 @@
 #include "cli/plot_scripts.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -17,7 +19,7 @@ constexpr const char* kOrange = "#e08214";
 constexpr const char* kGrey = "#4d4d4d";
 constexpr const char* kBand = "#fde0b6";
 
-/// The arguments of every script (gnuplot's ARG1 ... ARG4), in the order of Arguments().
+/// The arguments of every script (gnuplot's ARG1 ... ARG4).
 constexpr const char* kArguments = "TRAJECTORY_CSV RESONANCE_CSV OUTPUT_STEM TITLE";
 
 std::string Num(double value) { return std::isfinite(value) ? FormatNumber(value) : "NaN"; }
@@ -25,43 +27,10 @@ std::string Num(double value) { return std::isfinite(value) ? FormatNumber(value
 /// 1-based column of a resonance.csv column.
 int Col(ResonanceColumn c) { return static_cast<int>(c) + 1; }
 
-/// Terminal prelude for one format; every figure is written as PNG and SVG, to the output
-/// stem given as ARG3.
-std::string Terminal(const std::string& format, int width, int height) {
-  std::ostringstream s;
-  if (format == "png")
-    s << "set terminal pngcairo size " << width << "," << height
-      << " enhanced font \"DejaVu Sans,12\" linewidth 1.2\n";
-  else
-    s << "set terminal svg size " << width << "," << height
-      << " enhanced font \"DejaVu Sans,12\" linewidth 1.2 background \"white\"\n";
-  s << "set output ARG3.\"." << format << "\"\n";
-  return s.str();
-}
-
-std::string Wrap(const std::string& name, const std::string& prelude, const std::string& body,
-                 int width, int height) {
-  std::ostringstream s;
-  s << "# sixdof plot: " << name << " (generated). Names and paths are arguments, never part\n"
-    << "# of the script: gnuplot -c " << name << ".gp " << kArguments << "\n"
-    << prelude;
-  for (const char* format : {"png", "svg"}) {
-    s << "reset\n"
-      << Terminal(format, width, height)
-      << "set datafile separator \",\"\n"
-      << "set style textbox opaque noborder\n"
-      << body;
-  }
-  s << "unset output\n";
-  return s.str();
-}
-
-/// A script with its arguments: the data files, the output stem and the title.
-PlotScript Script(const PlotInput& in, const std::filesystem::path& out, const std::string& name,
-                  std::string text) {
-  return {name, std::move(text),
-          {in.trajectory.string(), in.resonance ? in.resonance->string() : std::string(),
-           std::filesystem::absolute(out / name).string(), in.title}};
+bool HasCrossing(const PlotInput& in) {
+  for (const ResonanceEvent& e : in.events)
+    if (e.kind == ResonanceEventKind::kCrossing) return true;
+  return false;
 }
 
 /// Shaded band visits and dashed lines at the sigma = 1 crossings (time on x).
@@ -130,14 +99,15 @@ std::string EventsBlock(const PlotInput& in) {
 PlotScript TotalAoaScript(const PlotInput& in, const std::filesystem::path& out) {
   std::ostringstream b;
   const std::string traj = "ARG1";
-  b << "set title ARG4.\": total angle of attack through roll resonance\" noenhanced\n"
+  b << "set title ARG4.\": total angle of attack" << (HasCrossing(in) ? " through roll resonance" : "")
+    << "\" noenhanced\n"
     << "set xlabel \"time (s)\"\nset ylabel \"total angle of attack (deg)\"\n"
     << "set grid\nset yrange [0:*]\nset offsets 0, 0, graph 0.4, 0\n"
     << "set key top right box opaque spacing 1.3\n";
   if (!in.resonance) {
     b << "plot " << traj << " skip 1 using " << in.columns.time << ":" << in.columns.total_aoa
       << " with lines linewidth 2 linecolor rgb \"" << kBlue << "\" title \"simulated\"\n";
-    return Script(in, out, "total_aoa", Wrap("total_aoa", "", b.str(), 1280, 760));
+    return RunFolderScript(in, out, "total_aoa", "", b.str(), 1280, 760);
   }
   const std::string res = "ARG2";
   b << EventMarks(in, true);
@@ -155,7 +125,7 @@ PlotScript TotalAoaScript(const PlotInput& in, const std::filesystem::path& out)
       << kOrange << "\" title \"steady resonance δ/(2ζ_e)\"";
   }
   b << "\n";
-  return Script(in, out, "total_aoa", Wrap("total_aoa", EventsBlock(in), b.str(), 1280, 760));
+  return RunFolderScript(in, out, "total_aoa", EventsBlock(in), b.str(), 1280, 760);
 }
 
 PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out) {
@@ -186,12 +156,13 @@ PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out
     << "  1 with lines linewidth 1.5 dashtype 2 linecolor rgb \"" << kRed << "\" title \"σ = 1 (band "
     << Num(in.band.low) << " – " << Num(in.band.high) << " shaded)\"\n"
     << "unset multiplot\n";
-  return Script(in, out, "resonance", Wrap("resonance", "", b.str(), 1280, 1000));
+  return RunFolderScript(in, out, "resonance", "", b.str(), 1280, 1000);
 }
 
 PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) {
   std::ostringstream b;
-  b << "set size ratio -1\nset grid\nset key bottom right box opaque\n"
+  b << "set size ratio -1\nset grid\n"
+    << (in.events.empty() ? "unset key\n" : "set key bottom right box opaque\n")
     << "set palette defined (0 \"#1a237e\", 0.3 \"#0288d1\", 0.5 \"#2e7d32\", 0.7 \"#f9a825\", "
        "0.85 \"#e65100\", 1 \"#b71c1c\")\n"
     << "set cblabel \"time (s)\"\n";
@@ -201,7 +172,7 @@ PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) 
       << "plot ARG1 skip 1 using " << in.columns.sideslip << ":"
       << in.columns.aoa << ":" << in.columns.time
       << " with lines linecolor palette linewidth 1.2 notitle\n";
-    return Script(in, out, "rosette", Wrap("rosette", "", b.str(), 1000, 920));
+    return RunFolderScript(in, out, "rosette", "", b.str(), 1000, 920);
   }
   b << "set title ARG4.\": α-β rosette, fixed-plane (non-rolling) axes\" noenhanced\n"
     << "set xlabel \"sideslip β, nose left of the air velocity (deg)\"\n"
@@ -214,10 +185,76 @@ PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) 
          "  $events using 8:9 with points pointtype 6 pointsize 2.4 linewidth 2 linecolor rgb "
          "\"black\" title \"simulated peak after it\"";
   b << "\n";
-  return Script(in, out, "rosette", Wrap("rosette", EventsBlock(in), b.str(), 1000, 920));
+  return RunFolderScript(in, out, "rosette", EventsBlock(in), b.str(), 1000, 920);
 }
 
 }  // namespace
+
+PlotScript RunFolderScript(const PlotInput& in, const std::filesystem::path& out, const std::string& name,
+                           const std::string& prelude, const std::string& body, int width, int height) {
+  const std::vector<std::string> defaults = {RelativeTo(in.trajectory, out), RelativeTo(in.resonance, out),
+                                             name, in.title};
+  return {name, GnuplotScriptText(name, kArguments, defaults, prelude, body, width, height),
+          {in.trajectory.string(), in.resonance ? in.resonance->string() : std::string(),
+           std::filesystem::absolute(out / name).string(), in.title}};
+}
+
+std::string RelativeTo(const std::optional<std::filesystem::path>& file, const std::filesystem::path& out) {
+  if (!file) return "";
+  return std::filesystem::absolute(*file).lexically_normal().lexically_relative(
+      std::filesystem::absolute(out).lexically_normal()).generic_string();
+}
+
+std::string GnuplotScriptText(const std::string& name, const std::string& arguments,
+                              const std::vector<std::string>& defaults, const std::string& prelude,
+                              const std::string& body, int width, int height) {
+  std::ostringstream s;
+  s << "# sixdof plot: " << name << " (generated). Names and paths are arguments, never part\n"
+    << "# of the script: gnuplot -c " << name << ".gp " << arguments << "\n"
+    << "# Run without arguments from this script's folder, it reads the files named below.\n";
+  const auto safe = [](const std::string& v) {
+    return !v.empty() && v.front() != '<' && v.front() != '|' &&
+           std::all_of(v.begin(), v.end(), [](char c) {
+             return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' || c == '/';
+           });
+  };
+  for (std::size_t i = 0; i < defaults.size(); ++i)
+    if (safe(defaults[i])) s << "if (ARGC < " << i + 1 << ") ARG" << i + 1 << " = \"" << defaults[i] << "\"\n";
+  s << prelude;
+  for (const char* format : {"png", "svg"}) {
+    s << "reset\n";
+    if (std::string(format) == "png")
+      s << "set terminal pngcairo size " << width << "," << height
+        << " enhanced font \"DejaVu Sans,12\" linewidth 1.2\n";
+    else
+      s << "set terminal svg size " << width << "," << height
+        << " enhanced font \"DejaVu Sans,12\" linewidth 1.2 background \"white\"\n";
+    s << "set output ARG3.\"." << format << "\"\n"
+      << "set datafile separator \",\"\n"
+      << "set style textbox opaque noborder\n"
+      << body;
+  }
+  s << "unset output\n";
+  return s.str();
+}
+
+std::string AxisLabel(std::string name) {
+  static const std::pair<const char*, const char*> kUnits[] = {
+      {"_deg", "deg"},     {"_radps", "rad/s"}, {"_mps2", "m/s²"}, {"_mps", "m/s"}, {"_kgpm3", "kg/m³"},
+      {"_kgm2", "kg m²"}, {"_nm", "N m"},      {"_n", "N"},       {"_pa", "Pa"},   {"_kg", "kg"},
+      {"_k", "K"},        {"_m", "m"},         {"_s", "s"}};
+  std::string unit;
+  for (const auto& [suffix, text] : kUnits) {
+    const std::string tail(suffix);
+    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0) {
+      name.resize(name.size() - tail.size());
+      unit = text;
+      break;
+    }
+  }
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return unit.empty() ? name : name + " (" + unit + ")";
+}
 
 std::vector<std::string> ReadCsvHeader(const std::filesystem::path& file, const std::string& expected) {
   std::ifstream in(file);
@@ -232,11 +269,43 @@ std::vector<std::string> ReadCsvHeader(const std::filesystem::path& file, const 
   return names;
 }
 
+TrajectoryColumns ReadTrajectoryColumns(const std::filesystem::path& path) {
+  const std::vector<std::string> names =
+      ReadCsvHeader(path, "a trajectory.csv written by sixdof run (empty or unreadable)");
+  TrajectoryColumns columns;
+  std::vector<InputIssue> issues;
+  const auto find = [&](const char* name, int* column) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) *column = static_cast<int>(i) + 1;
+    if (*column == 0)
+      issues.push_back({path.string(), name, 1, "",
+                        "a column of that name in the header (trajectory.csv of sixdof run)"});
+  };
+  find("time_s", &columns.time);
+  find("total_aoa_deg", &columns.total_aoa);
+  find("aoa_deg", &columns.aoa);
+  find("sideslip_deg", &columns.sideslip);
+  if (!issues.empty()) throw InputError(issues);
+  // The flight figures' columns: a figure whose columns `--columns` left out is not drawn.
+  const auto optional = [&](const char* name, int* column) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) *column = static_cast<int>(i) + 1;
+  };
+  optional("altitude_m", &columns.altitude);
+  optional("downrange_m", &columns.downrange);
+  optional("mach", &columns.mach);
+  optional("airspeed_mps", &columns.airspeed);
+  optional("p_radps", &columns.spin);
+  return columns;
+}
+
+
 std::vector<PlotScript> MakePlotScripts(const PlotInput& input, const std::filesystem::path& out_dir) {
   std::vector<PlotScript> scripts;
   scripts.push_back(TotalAoaScript(input, out_dir));
   if (input.resonance) scripts.push_back(ResonanceScript(input, out_dir));
   scripts.push_back(RosetteScript(input, out_dir));
+  for (PlotScript& s : MakeFlightPlotScripts(input, out_dir)) scripts.push_back(std::move(s));
   return scripts;
 }
 

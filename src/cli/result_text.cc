@@ -1,6 +1,7 @@
 #include "cli/result_text.h"
 
 #include <cstdlib>
+#include <fstream>
 
 namespace sixdof::cli {
 namespace {
@@ -65,6 +66,20 @@ std::optional<std::string> JsonString(std::string_view text, std::size_t at) {
     }
   }
   return std::nullopt;
+}
+
+std::string ResultName(const std::filesystem::path& dir, const std::string& file, const std::string& key) {
+  std::ifstream in(dir / file);
+  const std::string quoted = "\"" + key + "\": \"";
+  for (std::string line; in && std::getline(in, line);) {
+    const std::size_t at = line.find(quoted);
+    if (at == std::string::npos) continue;
+    const auto name = JsonString(line, at + quoted.size());
+    if (name && !name->empty()) return *name;
+  }
+  std::filesystem::path normal = std::filesystem::absolute(dir).lexically_normal();
+  if (normal.filename().empty()) normal = normal.parent_path();
+  return normal.filename().string();
 }
 
 }  // namespace sixdof::cli

@@ -2,6 +2,7 @@
 // Reading the text files of result folders (for `sixdof plot` and `sixdof export`): CSV records
 // with quoted fields, and JSON strings of summary.json / statistics.json.
 
+#include <filesystem>
 #include <istream>
 #include <optional>
 #include <string>
@@ -18,5 +19,10 @@ bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line
 /// The JSON string whose text starts at text[at] (after the opening quote), escapes decoded;
 /// std::nullopt when it does not end; a \u escape of the basic plane only (others as '?').
 std::optional<std::string> JsonString(std::string_view text, std::size_t at);
+
+/// The name a result folder's `file` gives as its `key` (a line `"key": "..."` of a JSON file
+/// that sixdof wrote: summary.json's "problem", optimization.json's "optimization"), else the
+/// folder's own name. Titles are gnuplot arguments, never script text.
+std::string ResultName(const std::filesystem::path& dir, const std::string& file, const std::string& key);
 
 }  // namespace sixdof::cli

@@ -5,7 +5,6 @@
 #include "sixdof/core/format_number.h"
 #include "sixdof/core/json_writer.h"
 #include "sixdof/core/provenance.h"
-#include "optimization/svg_plot.h"
 
 namespace sixdof {
 namespace {
@@ -247,35 +246,6 @@ std::string FormatOptimizationJson(const DesignProblem& problem, const Optimizat
   if (validation != nullptr) WriteValidationJson(j, *validation);
   j.EndObject();
   return j.str();
-}
-
-std::string FormatAoaPlotSvg(const std::string& title, const FlightReport& initial,
-                             const FlightReport& optimum) {
-  char a[64], b[64];
-  std::snprintf(a, sizeof a, "initial design (peak %.3g deg)", initial.peak_total_aoa_deg);
-  std::snprintf(b, sizeof b, "optimum (peak %.3g deg)", optimum.peak_total_aoa_deg);
-  return FormatSvgLinePlot(title, "time (s)", "total angle of attack (deg)",
-                           {{a, initial.time_s, initial.total_aoa_deg, "#d62728"},
-                            {b, optimum.time_s, optimum.total_aoa_deg, "#1f77b4"}});
-}
-
-std::string FormatConvergencePlotSvg(const std::string& title, const OptimizationResult& result) {
-  std::vector<PlotSeries> series;
-  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
-  for (const IterationRecord& r : result.history) {
-    if (series.size() <= static_cast<std::size_t>(r.start)) {
-      series.resize(static_cast<std::size_t>(r.start) + 1);
-    }
-    PlotSeries& s = series[static_cast<std::size_t>(r.start)];
-    s.x.push_back(static_cast<double>(s.x.size()));
-    s.y.push_back(r.objective);
-  }
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    series[k].name = "start " + std::to_string(k);
-    series[k].color = colors[k % 6];
-  }
-  if (series.size() > 6) series.resize(6);
-  return FormatSvgLinePlot(title, "iteration (NLopt: evaluation)", "objective", series);
 }
 
 }  // namespace sixdof

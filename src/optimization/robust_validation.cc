@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "optimization/svg_plot.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/optimization/dispersed_samples.h"
 #include "sixdof/optimization/sample_statistics.h"
@@ -129,31 +128,6 @@ void WriteValidationJson(JsonWriter& j, const RobustValidation& v) {
     j.EndArray().EndObject();
   }
   j.EndArray().EndObject();
-}
-
-std::string FormatValidationPlotSvg(const std::string& title, const RobustValidation& v) {
-  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"};
-  std::vector<PlotSeries> series;
-  for (std::size_t k = 0; k < v.designs.size() && !v.metrics.empty(); ++k) {
-    const ValidatedDesign& d = v.designs[k];
-    std::vector<double> values = Values(d, 0);
-    std::sort(values.begin(), values.end());
-    PlotSeries s;
-    const PercentileEstimate& p95 = d.summaries[0].percentiles[3];
-    s.name = d.name + " design (P95 " + FormatNumber(std::round(p95.value * 1e4) / 1e4) + ")";
-    s.color = colors[k % 4];
-    for (std::size_t i = 0; i < values.size(); ++i) {  // the empirical CDF as a staircase
-      const double n = static_cast<double>(values.size());
-      s.x.push_back(values[i]);
-      s.y.push_back(static_cast<double>(i) / n);
-      s.x.push_back(values[i]);
-      s.y.push_back(static_cast<double>(i + 1) / n);
-    }
-    series.push_back(std::move(s));
-  }
-  const std::string metric = v.metrics.empty() ? "" : v.metrics[0].name;
-  return FormatSvgLinePlot(title, metric + " (" + std::to_string(v.samples) + " validation samples)",
-                           "fraction of flights <= value", series);
 }
 
 }  // namespace sixdof

@@ -30,8 +30,6 @@ OptimizationReport AddOptimizationFiles(const DesignProblem& problem, const Opti
   }
   if (validation != nullptr) {
     out->Add("validation.csv", FormatValidationCsv(*validation));
-    out->Add("plots/validation.svg",
-             FormatValidationPlotSvg(spec.name + ": out-of-sample distribution", *validation));
   }
   out->Add("optimization.csv", FormatOptimizationCsv(problem, result));
   out->Add("optimum.toml", FormatResolvedProblem(optimal_spec));
@@ -41,10 +39,6 @@ OptimizationReport AddOptimizationFiles(const DesignProblem& problem, const Opti
   out->Add("trajectory_initial.csv", FormatTrajectoryCsv(initial.scenario.model, initial.result));
   out->Add("optimization.json", FormatOptimizationJson(problem, result, report.before, report.after,
                                                        report.exact_before, report.exact_after, validation));
-  out->Add("plots/total_aoa.svg",
-           FormatAoaPlotSvg(spec.name + ": total angle of attack", report.before, report.after));
-  out->Add("plots/convergence.svg",
-           FormatConvergencePlotSvg(spec.name + ": objective per iteration", result));
   return report;
 }
 

@@ -28,10 +28,21 @@ TEST(OptimizeCliTest, ProblemAConvergesAndWritesEveryFile) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("converged"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("optimize: start 0 iter 1 "), std::string::npos) << "progress lines on stderr";
-  EXPECT_NE(r.output.find("plots:"), std::string::npos);
   for (const char* f : {"optimization.csv", "optimization.json", "optimum.toml", "trajectory.csv",
-                        "summary.json", "plots/total_aoa.svg", "plots/convergence.svg"}) {
+                        "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  if (testing::GnuplotAvailable()) {  // the figures, from gnuplot as every figure of sixdof
+    EXPECT_NE(r.output.find("plots:"), std::string::npos);
+    for (const char* f : {"total_aoa", "convergence", "trajectory", "speed", "spin"}) {
+      EXPECT_TRUE(std::filesystem::exists(out / "plots" / (std::string(f) + ".png"))) << f;
+      EXPECT_TRUE(std::filesystem::exists(out / "plots" / (std::string(f) + ".svg"))) << f;
+    }
+    // The legend gives both peaks; plot on the folder redraws the same figures.
+    EXPECT_NE(ReadFile(out / "plots" / "total_aoa.gp").find("initial design (peak %.3g deg)"), std::string::npos);
+    const std::string before = ReadFile(out / "plots" / "total_aoa.svg");
+    ASSERT_EQ(RunSixdof("plot " + out.string() + " --quiet").exit_code, 0);
+    EXPECT_EQ(ReadFile(out / "plots" / "total_aoa.svg"), before);
   }
   const std::string json = ReadFile(out / "optimization.json");
   EXPECT_NE(json.find("\"status\": \"converged\""), std::string::npos) << json;
@@ -86,9 +97,15 @@ TEST(OptimizeCliTest, ARobustDesignWritesItsValidationAndItsResolvedCopyRunsAgai
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("objective term cvar95(peak_total_aoa_deg): "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("validation on 40 independent samples"), std::string::npos) << r.output;
-  for (const char* f : {"validation.csv", "plots/validation.svg", "dispersion.resolved.toml",
-                        "optimization.resolved.toml"}) {
+  for (const char* f : {"validation.csv", "dispersion.resolved.toml", "optimization.resolved.toml"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  if (testing::GnuplotAvailable()) {
+    EXPECT_TRUE(std::filesystem::exists(out / "plots" / "validation.png"));
+    // Two designs, each an `every` range of 40 rows of validation.csv.
+    const std::string script = ReadFile(out / "plots" / "validation.gp");
+    EXPECT_NE(script.find("every ::0::39 "), std::string::npos) << script;
+    EXPECT_NE(script.find("every ::40::79 "), std::string::npos) << script;
   }
   const std::string json = ReadFile(out / "optimization.json");
   EXPECT_NE(json.find("\"statistic\": \"cvar\""), std::string::npos);

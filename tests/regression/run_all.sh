@@ -34,7 +34,7 @@ for deck in $(find problems -name '*.dat' | sort); do
 done
 for file in $(find problems -name optimize.toml | sort); do
   name=$(basename "$(dirname "$file")")
-  job "optimize_$name" "$sixdof" optimize "$file" --quiet --out "$out/optimize/$name"
+  job "optimize_$name" "$sixdof" optimize "$file" --no-plots --quiet --out "$out/optimize/$name"
 done
 for file in $(find problems -name montecarlo.toml | sort); do
   name=$(basename "$(dirname "$file")")

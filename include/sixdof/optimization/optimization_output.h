@@ -54,11 +54,4 @@ std::string FormatOptimizationJson(const DesignProblem& problem, const Optimizat
                                    const std::vector<double>& exact_optimum,
                                    const RobustValidation* validation = nullptr);
 
-/// total_aoa.svg: alpha_bar(t) of the initial design and of the optimum.
-std::string FormatAoaPlotSvg(const std::string& title, const FlightReport& initial,
-                             const FlightReport& optimum);
-
-/// convergence.svg: the objective per iteration row.
-std::string FormatConvergencePlotSvg(const std::string& title, const OptimizationResult& result);
-
 }  // namespace sixdof

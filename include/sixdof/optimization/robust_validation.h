@@ -51,8 +51,5 @@ std::string FormatValidationCsv(const RobustValidation& validation);
 /// per metric the summary (mean with interval, std, min/max, percentiles 1/5/50/95/99 with
 /// their order-statistic intervals) and the CVaR at 0.95.
 void WriteValidationJson(JsonWriter& j, const RobustValidation& validation);
-/// plots/validation.svg: the empirical distribution functions of the first metric, one curve
-/// per design.
-std::string FormatValidationPlotSvg(const std::string& title, const RobustValidation& validation);
 
 }  // namespace sixdof

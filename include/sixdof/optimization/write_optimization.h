@@ -2,8 +2,8 @@
 // The result files of `sixdof optimize`: the initial and the optimal design flown once more in
 // double (study/run_problem.h), then optimization.json, optimization.csv,
 // optimization.resolved.toml (the file with every default, base problem inline), optimum.toml, the
-// optimal trajectory.csv and summary.json, trajectory_initial.csv, plots/total_aoa.svg and
-// plots/convergence.svg (optimization_output.h formats them).
+// optimal trajectory.csv and summary.json, trajectory_initial.csv
+// (optimization_output.h formats them; the CLI draws plots/ from them with gnuplot).
 
 #include <vector>
 
@@ -21,7 +21,7 @@ struct OptimizationReport {
   std::vector<double> exact_after;   ///< ... of the optimum
 };
 
-/// With a validation (robust design), also validation.csv, plots/validation.svg and
+/// With a validation (robust design), also validation.csv and
 /// optimization.json's "validation"; with [dispersion], dispersion.resolved.toml (the resolved
 /// optimization names it).
 OptimizationReport AddOptimizationFiles(const DesignProblem& problem, const OptimizationResult& result,
