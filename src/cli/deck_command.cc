@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/exit_codes.h"
+#include "cli/progress.h"
 #include "cli/validators.h"
 #include "sixdof/legacy/deck_outputs.h"
 #include "sixdof/legacy/legacy_deck.h"
@@ -27,7 +28,7 @@ void SetUpDeckCommand(CLI::App& app, DeckOptions& options) {
                    "(MEMTAB tables, a blank card, the termination card)");
   deck->add_flag("--to-toml", options.to_toml,
                  "Write the equivalent problem files instead of running");
-  deck->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddVerbosityFlags(deck, options.quiet, options.verbose);
   AddInputPolicyFlags(deck, options.input);
 }
 
@@ -56,6 +57,7 @@ int RunDeckCommand(const DeckOptions& options) {
   }
   files.Lock();
   std::vector<RunResult> results;
+  ProgressLine progress("deck", deck.runs.size(), VerbosityOf(options.quiet || deck.runs.size() < 2, options.verbose), "runs");
   for (std::size_t i = 0; i < deck.runs.size(); ++i) {
     if (InterruptRequested()) {
       std::cerr << "sixdof deck: interrupted (signal " << InterruptSignal() << "); nothing written\n";
@@ -64,7 +66,9 @@ int RunDeckCommand(const DeckOptions& options) {
     results.push_back(RunScenario(std::move(scenarios[i])));
     const RunResult& r = results.back();
     AddDeckRunFiles(deck, deck.runs[i], r.scenario, r.result, r.wall_time_s, &files);
+    progress.Tick(!r.result.ok());
   }
+  progress.Finish();
   if (InterruptRequested()) {
     std::cerr << "sixdof deck: interrupted (signal " << InterruptSignal() << "); nothing written\n";
     return ExitInterrupted();

@@ -18,6 +18,7 @@ struct DeckOptions {
   std::string tape_file;  ///< TAPER job for an ITAB != 0 deck without its own
   bool to_toml = false;
   bool quiet = false;
+  bool verbose = false;  ///< --verbose: a progress line per run
 };
 
 void SetUpDeckCommand(CLI::App& app, DeckOptions& options);

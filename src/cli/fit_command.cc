@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/exit_codes.h"
+#include "cli/progress.h"
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/identification/fit.h"
@@ -66,7 +67,7 @@ void SetUpFitCommand(CLI::App& app, FitCommandOptions& options) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", options.threads, "Ceres threads (default 1: reproducible bits)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddVerbosityFlags(cmd, options.quiet, options.verbose);
   AddInputPolicyFlags(cmd, options.input);
 }
 
@@ -75,11 +76,16 @@ int RunFitCommand(const FitCommandOptions& options) {
   // Ceres' glog lines are silenced by the back-end module (cli/backend_module.cc).
   FitSpec spec = LoadFitFile(options.fit_file);
   ApplyOverrides(options, &spec);
-  if (!options.quiet) spec.options.log = [](const std::string& line) { std::cerr << line << "\n"; };
+  StatusLine status(VerbosityOf(options.quiet, options.verbose));
+  if (!options.quiet) {
+    spec.options.log = [&](const std::string& line) { status.Message(line); };
+    spec.options.progress = [&](const std::string& line) { status.Update(line); };
+  }
   const fs::path out = options.out_dir.empty() ? fs::path("results") / spec.name : fs::path(options.out_dir);
   OutputSet files(out);
   files.Lock();
   const FitSummary summary = Fit(spec);
+  status.Finish();
   AddFitFiles(spec, summary, &files);
   files.Commit();
   if (!options.quiet) PrintSummary(spec, summary, out);

@@ -23,6 +23,7 @@ struct FitCommandOptions {
   int max_iterations = -1;  ///< overrides [fit] max_iterations when >= 0
   int threads = 0;          ///< overrides [fit] threads when > 0
   bool quiet = false;
+  bool verbose = false;  ///< --verbose: every iteration's line
 };
 
 void SetUpFitCommand(CLI::App& app, FitCommandOptions& options);

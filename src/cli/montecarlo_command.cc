@@ -216,7 +216,7 @@ class Session {
 
   /// Runs the samples; false when interrupted (the journal keeps what was done).
   bool Run() {
-    ProgressLine progress("montecarlo", pending_.size(), o_.quiet || !coordinator_);
+    ProgressLine progress("montecarlo", pending_.size(), VerbosityOf(o_.quiet || !coordinator_, false));
     SampleRunOptions run;
     run.block = static_cast<std::size_t>(spec_->block);
     run.stop = [] { return InterruptRequested(); };

@@ -13,6 +13,7 @@
 #include "cli/exit_codes.h"
 #include "cli/gnuplot_runner.h"
 #include "cli/plot_optimization.h"
+#include "cli/progress.h"
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/output_set.h"
@@ -81,7 +82,7 @@ void ApplyOverrides(const OptimizeOptions& o, OptimizationSpec& spec) {
   }
 }
 
-std::string ProgressLine(const DesignProblem& p, const IterationRecord& r) {
+std::string IterationLine(const DesignProblem& p, const IterationRecord& r) {
   std::string line = "optimize: ";
   if (p.spec().solver.multistart > 1) line += "start " + std::to_string(r.start) + " ";
   line += "iter " + std::to_string(r.iteration) + "  objective " + Fixed(r.objective, 8);
@@ -252,7 +253,7 @@ void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options) {
       ->check(CLI::Range(1, 1024));
   AddBaseSetOption(cmd, options.set_overrides);
   cmd->add_flag("--no-plots", options.no_plots, "Do not run gnuplot (sixdof plot DIR draws them later)");
-  cmd->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddVerbosityFlags(cmd, options.quiet, options.verbose);
   AddInputPolicyFlags(cmd, options.input);
 }
 
@@ -283,10 +284,8 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   const std::unique_ptr<Distributor> distributor =
       MakeDistributor(options.threads > 0 ? options.threads : DefaultThreads());
   const bool coordinator = distributor->is_coordinator();
-  if (distributor->ranks() > 1) {  // a stop at a safe point would differ between the ranks
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-  }
+  if (distributor->ranks() > 1)  // a stop at a safe point would differ between the ranks
+    std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
   std::optional<OptimizationSpec> loaded = LoadSpec(options, coordinator);
   if (!loaded) return kExitInputError;
   const OptimizationSpec& spec = *loaded;
@@ -306,7 +305,8 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
     return CheckGradient(problem, options.fd_step);
   }
   const bool quiet = options.quiet || !coordinator;
-  if (!quiet) problem.set_failure_log([](const std::string& m) { std::cerr << "optimize: " << m << "\n"; });
+  StatusLine status(VerbosityOf(quiet, options.verbose));
+  if (!quiet) problem.set_failure_log([&](const std::string& m) { status.Message("optimize: " + m); });
   const std::filesystem::path out = options.out_dir.empty() ? DefaultOut(options.file)
                                                             : std::filesystem::path(options.out_dir);
   std::optional<OutputSet> files;
@@ -322,8 +322,9 @@ int RunOptimizeCommand(const OptimizeOptions& options) {
   }
   if (distributor->BroadcastInt(code) != kExitOk) return kExitInputError;
   OptimizeCallbacks callbacks;
-  if (!quiet) callbacks.on_iteration = [&](const IterationRecord& r) { std::cerr << ProgressLine(problem, r) << "\n"; };
+  if (!quiet) callbacks.on_iteration = [&](const IterationRecord& r) { status.Update(IterationLine(problem, r)); };
   const OptimizationResult result = Optimize(problem, callbacks);
+  status.Finish();
   std::optional<RobustValidation> validation;
   if (spec.dispersion.enabled() && spec.dispersion.validation_samples.value_or(0) > 0 &&
       result.status != OptimizationStatus::kInterrupted && result.x.size() == static_cast<std::size_t>(problem.num_variables())) {

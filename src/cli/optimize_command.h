@@ -29,6 +29,7 @@ struct OptimizeOptions {
   std::vector<std::string> set_overrides;
   bool no_plots = false;  ///< --no-plots: no gnuplot figures in plots/
   bool quiet = false;
+  bool verbose = false;  ///< --verbose: every iteration's line
 };
 
 void SetUpOptimizeCommand(CLI::App& app, OptimizeOptions& options);

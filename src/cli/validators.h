@@ -38,6 +38,14 @@ inline void AddBaseSetOption(CLI::App* command, std::vector<std::string>& entrie
       ->allow_extra_args(false);
 }
 
+/// --quiet and --verbose of a command with progress (cli/progress.h).
+inline void AddVerbosityFlags(CLI::App* command, bool& quiet, bool& verbose) {
+  command->add_flag("--quiet", quiet, "Print nothing but errors");
+  command->add_flag("--verbose", verbose,
+                    "Progress on a line per step (default: one updating line on a terminal, a line "
+                    "every 5 s otherwise)");
+}
+
 inline void AddInputPolicyFlags(CLI::App* command, InputPolicyFlags& flags) {
   command->add_flag("--allow-outside-paths", flags.allow_outside_paths,
                     "Let file references inside input files (tables, problems, measurements) "

@@ -33,8 +33,8 @@ constexpr long kStepBudgetMargin = 2000;
 
 class ProgressCallback : public ceres::IterationCallback {
  public:
-  ProgressCallback(const std::function<void(const std::string&)>& log, const int* solve)
-      : log_(log), solve_(solve) {}
+  ProgressCallback(std::function<void(const std::string&)> log, const int* solve)
+      : log_(std::move(log)), solve_(solve) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     char line[256];
     std::snprintf(line, sizeof(line),
@@ -51,7 +51,7 @@ class ProgressCallback : public ceres::IterationCallback {
   }
 
  private:
-  const std::function<void(const std::string&)>& log_;
+  std::function<void(const std::string&)> log_;
   const int* solve_;
 };
 
@@ -203,8 +203,8 @@ class FitRun {
     const FitOptions& options = spec_.options;
     ceres::Solver::Options solver_options = SolverOptions(options);
     int solve = 0;
-    ProgressCallback progress(options.log, &solve);
-    if (options.log) solver_options.callbacks.push_back(&progress);
+    ProgressCallback progress(options.progress ? options.progress : options.log, &solve);
+    if (options.progress || options.log) solver_options.callbacks.push_back(&progress);
     InterruptCallback interrupt;
     solver_options.callbacks.push_back(&interrupt);
     const int max_solves = any_unknown_sigma_ ? std::max(1, options.sigma_iterations) : 1;

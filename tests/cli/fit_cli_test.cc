@@ -88,7 +88,7 @@ TEST(FitCli, SparkRangeConvergesToTheTruthAndWritesItsFiles) {
 
 TEST(FitCli, GpsCoastConvergesAndReportsProgressOnStderr) {
   const fs::path out = FreshTempDir("cli_fit_coast");
-  const CommandResult r = RunSixdof("fit problems/fit/gps_coast/fit.toml --out " + out.string());
+  const CommandResult r = RunSixdof("fit problems/fit/gps_coast/fit.toml --verbose --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("fit: solve 1 iteration   1: cost"), std::string::npos) << r.output;
   const std::string json = ReadFile(out / "fit.json");

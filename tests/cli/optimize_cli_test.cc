@@ -27,7 +27,13 @@ TEST(OptimizeCliTest, ProblemAConvergesAndWritesEveryFile) {
   const CommandResult r = RunSixdof(std::string("optimize ") + kProblemA + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("converged"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("optimize: start 0 iter 1 "), std::string::npos) << "progress lines on stderr";
+  // Not a terminal: the first iterate's line, one every 5 s and the last (--verbose: every one).
+  std::size_t lines = 0;
+  for (std::size_t at = r.output.find("optimize: start "); at != std::string::npos;
+       at = r.output.find("optimize: start ", at + 1))
+    ++lines;
+  EXPECT_GE(lines, 2u) << r.output;
+  EXPECT_LE(lines, 2u + 10u) << r.output;
   for (const char* f : {"optimization.csv", "optimization.json", "optimum.toml", "trajectory.csv",
                         "summary.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
@@ -53,6 +59,7 @@ TEST(OptimizeCliTest, ProblemAConvergesAndWritesEveryFile) {
   // optimization.csv: one row per iteration with the variables' columns.
   const CsvTable csv = CsvTable::Read(out / "optimization.csv");
   EXPECT_GT(csv.rows(), 5u);
+  EXPECT_LT(lines, csv.rows()) << "fewer progress lines than iterations without --verbose";
   EXPECT_TRUE(csv.Has("aero.fin_cant_deg") && csv.Has("gradient_norm") && csv.Has("simulations"));
   // optimum.toml is a problem file with the optimum written in: running it reproduces the
   // optimal trajectory.

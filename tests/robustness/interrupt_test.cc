@@ -51,7 +51,7 @@ TEST(Interrupt, AnOptimizationKeepsTheBestPointSoFar) {
   const fs::path out = dir / "result", log = dir / "progress.log";
   // SIGINT once the second start has begun (its first iteration line): a best point exists then.
   const CommandResult r = RunAndSignalAt(
-      "optimize problems/optimize/finner_resonance/optimize.toml --multistart 40 --out " + out.string(), log,
+      "optimize problems/optimize/finner_resonance/optimize.toml --multistart 40 --verbose --out " + out.string(), log,
       "start 1 iter 1 ", "INT");
   EXPECT_EQ(r.exit_code, 130) << r.output;
   const std::string json = ReadFile(out / "optimization.json");
@@ -76,7 +76,7 @@ TEST(Interrupt, AFitKeepsItsLastIterate) {
   const fs::path out = dir / "result", log = dir / "progress.log";
   // SIGTERM once the first iteration is done: an iterate exists then.
   const CommandResult r =
-      RunAndSignalAt("fit " + (dir / "fit.toml").string() + " --out " + out.string(), log, "iteration   1:", "TERM");
+      RunAndSignalAt("fit " + (dir / "fit.toml").string() + " --verbose --out " + out.string(), log, "iteration   1:", "TERM");
   EXPECT_EQ(r.exit_code, 143) << r.output;
   const std::string json = ReadFile(out / "fit.json");
   EXPECT_NE(json.find("\"termination\": \"INTERRUPTED\""), std::string::npos) << json.substr(0, 800);

@@ -84,8 +84,11 @@ struct FitOptions {
   double max_correlation = 0.999;
   /// A poorly identified estimate makes the fit a numerical failure (exit 3), not a warning.
   bool strict_identifiability = false;
-  /// Progress (one line per iteration) and warnings (failed simulations); null: silent.
+  /// Warnings (failed simulations, a parameter without effect, sigma re-estimates) and, when
+  /// `progress` is null, the progress lines; null: silent.
   std::function<void(const std::string&)> log;
+  /// Progress, one line per iteration (the CLI's updating status line); null: through `log`.
+  std::function<void(const std::string&)> progress;
 };
 
 struct FitSpec {
