@@ -102,13 +102,15 @@ PlotScript TotalAoaScript(const PlotInput& in, const std::filesystem::path& out)
   b << "set title ARG4.\": total angle of attack" << (HasCrossing(in) ? " through roll resonance" : "")
     << "\" noenhanced\n"
     << "set xlabel \"time (s)\"\nset ylabel \"total angle of attack (deg)\"\n"
-    << "set grid\nset yrange [0:*]\nset offsets 0, 0, graph 0.4, 0\n"
-    << "set key top right box opaque spacing 1.3\n";
+    << "set grid\nset yrange [0:*]\n";
   if (!in.resonance) {
-    b << "plot " << traj << " skip 1 using " << in.columns.time << ":" << in.columns.total_aoa
+    b << "unset key\nplot " << traj << " skip 1 using " << in.columns.time << ":" << in.columns.total_aoa
       << " with lines linewidth 2 linecolor rgb \"" << kBlue << "\" title \"simulated\"\n";
     return RunFolderScript(in, out, "total_aoa", "", b.str(), 1280, 760);
   }
+  // The legend below the axes: the crossings' labels sit at the top of the plot.
+  b << "set offsets 0, 0, graph 0.15, 0\nset bmargin 9\n"
+    << "set key at screen 0.5, screen 0.015 center bottom horizontal maxrows 3 box spacing 1.2\n";
   const std::string res = "ARG2";
   b << EventMarks(in, true);
   b << "plot " << traj << " skip 1 using " << in.columns.time << ":" << in.columns.total_aoa
@@ -125,7 +127,7 @@ PlotScript TotalAoaScript(const PlotInput& in, const std::filesystem::path& out)
       << kOrange << "\" title \"steady resonance δ/(2ζ_e)\"";
   }
   b << "\n";
-  return RunFolderScript(in, out, "total_aoa", EventsBlock(in), b.str(), 1280, 760);
+  return RunFolderScript(in, out, "total_aoa", EventsBlock(in), b.str(), 1280, 840);
 }
 
 PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out) {
@@ -162,7 +164,7 @@ PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out
 PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) {
   std::ostringstream b;
   b << "set size ratio -1\nset grid\n"
-    << (in.events.empty() ? "unset key\n" : "set key bottom right box opaque\n")
+    << (in.events.empty() ? "unset key\n" : "set key below horizontal box opaque\n")
     << "set palette defined (0 \"#1a237e\", 0.3 \"#0288d1\", 0.5 \"#2e7d32\", 0.7 \"#f9a825\", "
        "0.85 \"#e65100\", 1 \"#b71c1c\")\n"
     << "set cblabel \"time (s)\"\n";

@@ -38,7 +38,7 @@ TEST(PlotFigures, TheFlightFiguresAndTitlesThatSayWhatHappened) {
   EXPECT_EQ(ReadFile(none / "plots/total_aoa.gp").find("through roll resonance"), std::string::npos);
   // No legend box without an entry: the demo's rosette has no event to mark.
   EXPECT_NE(ReadFile(none / "plots/rosette.gp").find("unset key"), std::string::npos);
-  EXPECT_NE(ReadFile(crossing / "plots/rosette.gp").find("set key bottom right"), std::string::npos);
+  EXPECT_NE(ReadFile(crossing / "plots/rosette.gp").find("set key below"), std::string::npos);
   // The spin figure carries the resonant spin when resonance.csv is there.
   EXPECT_NE(ReadFile(crossing / "plots/spin.gp").find("resonant spin p_r"), std::string::npos);
 }
