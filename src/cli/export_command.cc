@@ -30,26 +30,6 @@ constexpr std::size_t kMaxLinePoints = 5000;  // Google Earth draws longer lines
 const char* const kTrajectoryWhat = "trajectory.csv written by sixdof run";
 const char* const kSamplesWhat = "samples.csv written by sixdof montecarlo";
 
-/// The folder's own name ("dir/" is "dir").
-std::string FolderName(const fs::path& dir) {
-  fs::path normal = fs::absolute(dir).lexically_normal();
-  if (normal.filename().empty()) normal = normal.parent_path();
-  return normal.filename().string();
-}
-
-
-
-/// summary.json's "problem", else the folder's name.
-std::string RunName(const fs::path& dir) {
-  const fs::path summary = dir / "summary.json";
-  if (!fs::exists(summary)) return FolderName(dir);
-  const std::string text = ReadInputFile(summary, "summary.json written by sixdof run");
-  const std::string key = "\"problem\": \"";
-  const std::size_t at = text.find(key);
-  const auto name = at == std::string::npos ? std::nullopt : JsonString(text, at + key.size());
-  return name && !name->empty() ? *name : FolderName(dir);
-}
-
 /// The comma-separated fields of a line (no quotes in trajectory.csv), a final '\r' dropped.
 std::vector<std::string_view> SplitLine(std::string_view line) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -231,7 +211,7 @@ void WriteAlone(const fs::path& out, std::string text) {
 int ExportRunKml(const fs::path& dir, const ExportOptions& options) {
   const std::vector<GeoPoint> rows = ReadTrajectory(dir / "trajectory.csv");
   TrajectoryKml kml;
-  kml.name = RunName(dir);
+  kml.name = ResultName(dir, "summary.json", "problem");
   kml.source = dir.string();
   kml.rows = rows.size();
   for (const std::size_t i : ThinIndices(rows.size(), kMaxLinePoints)) kml.line.push_back(rows[i]);

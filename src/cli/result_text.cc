@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "sixdof/input/input_file.h"
+
 namespace sixdof::cli {
 namespace {
 
@@ -68,18 +70,20 @@ std::optional<std::string> JsonString(std::string_view text, std::size_t at) {
   return std::nullopt;
 }
 
-std::string ResultName(const std::filesystem::path& dir, const std::string& file, const std::string& key) {
-  std::ifstream in(dir / file);
-  const std::string quoted = "\"" + key + "\": \"";
-  for (std::string line; in && std::getline(in, line);) {
-    const std::size_t at = line.find(quoted);
-    if (at == std::string::npos) continue;
-    const auto name = JsonString(line, at + quoted.size());
-    if (name && !name->empty()) return *name;
-  }
+std::string FolderName(const std::filesystem::path& dir) {
   std::filesystem::path normal = std::filesystem::absolute(dir).lexically_normal();
   if (normal.filename().empty()) normal = normal.parent_path();
   return normal.filename().string();
+}
+
+std::string ResultName(const std::filesystem::path& dir, const std::string& file, const std::string& key) {
+  const std::filesystem::path json = dir / file;
+  if (!std::filesystem::exists(json)) return FolderName(dir);
+  const std::string text = ReadInputFile(json, file + " written by sixdof");  // size-limited
+  const std::string quoted = "\"" + key + "\": \"";
+  const std::size_t at = text.find(quoted);
+  const auto name = at == std::string::npos ? std::nullopt : JsonString(text, at + quoted.size());
+  return name && !name->empty() ? *name : FolderName(dir);
 }
 
 }  // namespace sixdof::cli

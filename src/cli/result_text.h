@@ -20,9 +20,13 @@ bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line
 /// std::nullopt when it does not end; a \u escape of the basic plane only (others as '?').
 std::optional<std::string> JsonString(std::string_view text, std::size_t at);
 
-/// The name a result folder's `file` gives as its `key` (a line `"key": "..."` of a JSON file
-/// that sixdof wrote: summary.json's "problem", optimization.json's "optimization"), else the
-/// folder's own name. Titles are gnuplot arguments, never script text.
+/// The folder's own name ("dir/" is "dir").
+std::string FolderName(const std::filesystem::path& dir);
+
+/// The name a result folder's `file` gives as its `key` (`"key": "..."` in a JSON file that
+/// sixdof wrote: summary.json's "problem", optimization.json's "optimization"), else the
+/// folder's own name; the file is read within the input policy's size limit (InputError
+/// naming it otherwise). Titles are gnuplot arguments, never script text.
 std::string ResultName(const std::filesystem::path& dir, const std::string& file, const std::string& key);
 
 }  // namespace sixdof::cli

@@ -82,6 +82,18 @@ TEST(PlotFigures, NeverReplacesAFigureAnotherCommandWrote) {
   EXPECT_FALSE(fs::exists(dir / "plots/rosette.png"));
 }
 
+TEST(PlotFigures, ASummaryThatIsNotAFileIsRefusedNotRead) {
+  const fs::path dir = FreshTempDir("plot_figures_device");
+  ASSERT_EQ(RunSixdof(std::string("run ") + kCoast + " --quiet --out " + dir.string()).exit_code, 0);
+  fs::remove(dir / "summary.json");
+  fs::create_symlink("/dev/zero", dir / "summary.json");  // read whole, it would never end
+  const CommandResult r = RunSixdof("plot " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("summary.json: expected a summary.json written by sixdof that is a regular file"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "plots"));
+}
+
 TEST(PlotFigures, ARedrawReplacesItsOwnFiguresAndRemovesTheOnesItNoLongerDraws) {
   SIXDOF_REQUIRE_GNUPLOT();
   const fs::path dir = FreshTempDir("plot_figures_redraw");
