@@ -101,7 +101,7 @@ target_compile_definitions(sixdof_cli PRIVATE SIXDOF_VERSION="${PROJECT_VERSION}
   SIXDOF_BACKENDS_PATH="${SIXDOF_BACKENDS_PATH}" $<$<BOOL:${SIXDOF_WITH_MPI}>:SIXDOF_WITH_MPI=1>)
 target_compile_options(sixdof_cli PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(sixdof_cli PRIVATE Eigen3::Eigen tomlplusplus::tomlplusplus CLI11::CLI11
-  ${CMAKE_DL_LIBS})
+  nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 add_library(sixdof_backends MODULE ${SIXDOF_BACKEND_SOURCES}
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/backend_module.cc)

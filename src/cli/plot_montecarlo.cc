@@ -13,6 +13,7 @@
 #include "cli/exit_codes.h"
 #include "cli/gnuplot_runner.h"
 #include "cli/plot_montecarlo_data.h"
+#include "cli/result_text.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
 
@@ -257,15 +258,12 @@ std::vector<PlotScript> MakeMonteCarloPlotScripts(const fs::path& dir, const fs:
   Files files{abs, abs / "samples.csv", abs / "running_mean.csv",
               fs::is_regular_file(abs / "ellipses.csv") ? abs / "ellipses.csv" : fs::path(),
               fs::absolute(out_dir), "", ""};
-  std::ostringstream json;
-  json << std::ifstream(abs / "statistics.json").rdbuf();
-  const std::string study = JsonValue(json.str(), "study");  // a JSON string without escapes
-  const auto level = ParseNumber(JsonValue(json.str(), "confidence"));
-  if (study.size() > 2 && study.front() == '"' && study.back() == '"' && study.find('\\') > study.size())
-    files.study = study.substr(1, study.size() - 2);
-  else  // the folder's name ("dir/" is "dir")
-    files.study = (abs.filename().empty() ? abs.parent_path() : abs).filename().string();
-  if (level && *level > 0 && *level < 1) files.confidence = Short(100 * *level) + " % ";
+  const JsonMembers json = ReadJsonMembers(abs / "statistics.json", "statistics.json written by sixdof montecarlo");
+  const auto study = json.strings.find("study");
+  files.study = study != json.strings.end() && !study->second.empty() ? study->second : FolderName(abs);
+  if (const auto level = json.numbers.find("confidence");
+      level != json.numbers.end() && level->second > 0 && level->second < 1)
+    files.confidence = Short(100 * level->second) + " % ";
   const Row header = ReadCsvHeader(files.samples, "samples.csv written by sixdof montecarlo");
   const int status = Find(header, "status");
   if (header.empty() || header[0] != "sample" || status == 0)

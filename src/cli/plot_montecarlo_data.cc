@@ -113,12 +113,4 @@ long ScanSamples(const fs::path& file, int status, int north, int east, std::vec
   return points;
 }
 
-std::string JsonValue(const std::string& json, const std::string& key) {
-  const std::size_t at = json.find("\"" + key + "\": "), from = at + key.size() + 4;
-  if (at == std::string::npos) return "";
-  std::string value = json.substr(from, json.find('\n', from) - from);
-  if (!value.empty() && value.back() == ',') value.pop_back();
-  return value;
-}
-
 }  // namespace sixdof::cli

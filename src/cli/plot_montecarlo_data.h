@@ -1,8 +1,8 @@
 #pragma once
 // Reading the result folder of `sixdof montecarlo` for its plots: the small CSV files
 // (summary.csv, ellipses.csv, point.csv: quote-aware records), one pass over samples.csv
-// (per metric the count and range of the ok samples, and the impact points' bounding box),
-// and top-level values of statistics.json. Used by plot_montecarlo.cc.
+// (per metric the count and range of the ok samples, and the impact points' bounding box).
+// Used by plot_montecarlo.cc (statistics.json through cli/result_text.h).
 
 #include <algorithm>
 #include <array>
@@ -61,7 +61,5 @@ struct Box {
 long ScanSamples(const std::filesystem::path& file, int status, int north, int east, std::vector<Metric>* metrics,
                  Box* box);
 
-/// What follows the first `"key": ` of a JSON text, to the end of its line, less a final comma.
-std::string JsonValue(const std::string& json, const std::string& key);
 
 }  // namespace sixdof::cli

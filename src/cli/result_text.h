@@ -1,9 +1,10 @@
 #pragma once
 // Reading the text files of result folders (for `sixdof plot` and `sixdof export`): CSV records
-// with quoted fields, and JSON strings of summary.json / statistics.json.
+// with quoted fields, and the top-level members of summary.json / statistics.json (nlohmann::json).
 
 #include <filesystem>
 #include <istream>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,9 +17,14 @@ namespace sixdof::cli {
 /// quotes. *line (if not null) counts the line breaks read.
 bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line = nullptr);
 
-/// The JSON string whose text starts at text[at] (after the opening quote), escapes decoded;
-/// std::nullopt when it does not end; a \u escape of the basic plane only (others as '?').
-std::optional<std::string> JsonString(std::string_view text, std::size_t at);
+/// The top-level string and number members of a JSON object that sixdof wrote (read with
+/// nlohmann::json within the input policy's size limit). InputError naming the file, with
+/// `what`, when it is missing, too large, not a regular file or not a JSON object.
+struct JsonMembers {
+  std::map<std::string, std::string> strings;
+  std::map<std::string, double> numbers;
+};
+JsonMembers ReadJsonMembers(const std::filesystem::path& file, const std::string& what);
 
 /// The folder's own name ("dir/" is "dir").
 std::string FolderName(const std::filesystem::path& dir);

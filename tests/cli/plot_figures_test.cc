@@ -94,6 +94,18 @@ TEST(PlotFigures, ASummaryThatIsNotAFileIsRefusedNotRead) {
   EXPECT_FALSE(fs::exists(dir / "plots"));
 }
 
+TEST(PlotFigures, ASummaryThatIsNotJsonIsNamedWithItsLine) {
+  const fs::path dir = FreshTempDir("plot_figures_not_json");
+  ASSERT_EQ(RunSixdof(std::string("run ") + kCoast + " --quiet --out " + dir.string()).exit_code, 0);
+  { std::ofstream(dir / "summary.json") << "{\n  \"problem\": \"secret\n}\n"; }  // a string left open
+  const CommandResult r = RunSixdof("plot " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("summary.json:3: expected summary.json written by sixdof (valid JSON"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("secret"), std::string::npos) << "the content of a file that is not valid is not echoed";
+  EXPECT_FALSE(fs::exists(dir / "plots"));
+}
+
 TEST(PlotFigures, ARedrawReplacesItsOwnFiguresAndRemovesTheOnesItNoLongerDraws) {
   SIXDOF_REQUIRE_GNUPLOT();
   const fs::path dir = FreshTempDir("plot_figures_redraw");
