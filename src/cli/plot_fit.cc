@@ -104,7 +104,9 @@ PlotScript FlightScript(const fs::path& dir, const fs::path& out_dir, const std:
   for (int p = 0; p < panels; ++p) {
     const std::string& c = columns[static_cast<std::size_t>(p)];
     // A trajectory.csv column (IsOutputColumn): its label is script text of known characters.
-    body << "set ylabel \"" << AxisLabel(c) << "\" noenhanced\n";
+    const std::string label = AxisLabel(c);
+    body << "set ylabel \"" << (residuals ? label.substr(0, label.find(" (")) : label)  // residuals: no unit
+         << "\" noenhanced\n";
     body << (p + 1 == panels ? "set xlabel \"time (s)\"\n" : "unset xlabel\n");
     if (residuals) {
       body << "plot " << data << " skip 1 using 3:" << Select(p + 1, "$8")
