@@ -9,13 +9,7 @@
 namespace sixdof::cli {
 namespace {
 
-constexpr const char* kBlue = "#08519c";
-constexpr const char* kRed = "#b2182b";
-constexpr const char* kGrey = "#4d4d4d";
-/// Time along the flight: dark blue at launch to dark red at the end (as the rosette).
-constexpr const char* kTimePalette =
-    "set palette defined (0 \"#1a237e\", 0.3 \"#0288d1\", 0.5 \"#2e7d32\", 0.7 \"#f9a825\", "
-    "0.85 \"#e65100\", 1 \"#b71c1c\")\nset cblabel \"time (s)\"\n";
+using namespace run_figure;
 
 std::string C(int column) { return "column(" + std::to_string(column) + ")"; }
 

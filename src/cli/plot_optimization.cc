@@ -20,24 +20,18 @@ constexpr const char* kInitial = "#b2182b";
 constexpr const char* kOptimum = "#08519c";
 constexpr const char* kStartColours[] = {"#08519c", "#e08214", "#1b7837", "#b2182b", "#762a83", "#8c510a"};
 
-/// The 1-based column `name` of a CSV file's header; InputError naming the file without it.
-int ColumnOf(const fs::path& file, const std::string& name, const std::string& expected) {
-  const std::vector<std::string> header = ReadCsvHeader(file, expected);
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return static_cast<int>(i) + 1;
-  throw InputError(InputIssue{file.string(), name, 1, "", "a column of that name (" + expected + ")"});
-}
-
 PlotScript Script(const std::string& name, const std::string& arguments, std::vector<std::string> defaults,
                   const std::string& body, int width, int height, std::vector<std::string> args) {
   return {name, GnuplotScriptText(name, arguments, defaults, "", body, width, height), std::move(args)};
 }
 
-PlotScript BeforeAfterScript(const fs::path& dir, const fs::path& out, const std::string& title) {
+/// `optimum` the columns of trajectory.csv (the optimum's flight figures read them too).
+PlotScript BeforeAfterScript(const fs::path& dir, const fs::path& out, const std::string& title,
+                             const TrajectoryColumns& optimum_columns) {
   const fs::path initial = fs::absolute(dir / "trajectory_initial.csv"), optimum = fs::absolute(dir / "trajectory.csv");
-  const std::string what = "a trajectory.csv of sixdof optimize";
-  const int t0 = ColumnOf(initial, "time_s", what), a0 = ColumnOf(initial, "total_aoa_deg", what);
-  const int t1 = ColumnOf(optimum, "time_s", what), a1 = ColumnOf(optimum, "total_aoa_deg", what);
+  const TrajectoryColumns initial_columns = ReadTrajectoryColumns(initial);
+  const int t0 = initial_columns.time, a0 = initial_columns.total_aoa;
+  const int t1 = optimum_columns.time, a1 = optimum_columns.total_aoa;
   std::ostringstream b;
   b << "stats ARG1 skip 1 using " << a0 << " nooutput name \"INITIAL\"\n"
     << "stats ARG2 skip 1 using " << a1 << " nooutput name \"OPTIMUM\"\n"
@@ -119,7 +113,11 @@ bool IsOptimizationResultDir(const fs::path& dir) {
 int RunOptimizationPlots(const fs::path& dir, const fs::path& out_dir, const std::string& gnuplot, bool quiet) {
   const fs::path out = out_dir.empty() ? fs::absolute(dir / "plots") : fs::absolute(out_dir);
   const std::string title = ResultName(dir, "optimization.json", "optimization");
-  std::vector<PlotScript> scripts = {BeforeAfterScript(dir, out, title)};
+  PlotInput optimum;
+  optimum.title = title + ", optimum";
+  optimum.trajectory = fs::absolute(dir / "trajectory.csv");
+  optimum.columns = ReadTrajectoryColumns(optimum.trajectory);
+  std::vector<PlotScript> scripts = {BeforeAfterScript(dir, out, title, optimum.columns)};
   const fs::path history = fs::absolute(dir / "optimization.csv");
   const std::vector<std::string> rows = FirstFields(history);
   int starts = 0;  // at most one per row (a start is numbered from 0 and has rows)
@@ -128,10 +126,6 @@ int RunOptimizationPlots(const fs::path& dir, const fs::path& out_dir, const std
   if (starts > 0) scripts.push_back(ConvergenceScript(history, out, title, starts));
   if (fs::is_regular_file(dir / "validation.csv"))
     scripts.push_back(ValidationScript(fs::absolute(dir / "validation.csv"), out, title));
-  PlotInput optimum;
-  optimum.title = title + ", optimum";
-  optimum.trajectory = fs::absolute(dir / "trajectory.csv");
-  optimum.columns = ReadTrajectoryColumns(optimum.trajectory);
   for (PlotScript& s : MakeFlightPlotScripts(optimum, out)) scripts.push_back(std::move(s));
   return RunGnuplotScripts(gnuplot, out, scripts, quiet);
 }

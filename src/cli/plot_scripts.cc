@@ -12,12 +12,8 @@
 namespace sixdof::cli {
 namespace {
 
-// Colours: blue for the simulation, red for resonance / theory, sand for the band.
-constexpr const char* kBlue = "#08519c";
-constexpr const char* kRed = "#b2182b";
-constexpr const char* kOrange = "#e08214";
-constexpr const char* kGrey = "#4d4d4d";
-constexpr const char* kBand = "#fde0b6";
+using namespace run_figure;
+
 
 /// The arguments of every script (gnuplot's ARG1 ... ARG4).
 constexpr const char* kArguments = "TRAJECTORY_CSV RESONANCE_CSV OUTPUT_STEM TITLE";
@@ -164,10 +160,7 @@ PlotScript ResonanceScript(const PlotInput& in, const std::filesystem::path& out
 PlotScript RosetteScript(const PlotInput& in, const std::filesystem::path& out) {
   std::ostringstream b;
   b << "set size ratio -1\nset grid\n"
-    << (in.events.empty() ? "unset key\n" : "set key below horizontal box opaque\n")
-    << "set palette defined (0 \"#1a237e\", 0.3 \"#0288d1\", 0.5 \"#2e7d32\", 0.7 \"#f9a825\", "
-       "0.85 \"#e65100\", 1 \"#b71c1c\")\n"
-    << "set cblabel \"time (s)\"\n";
+    << (in.events.empty() ? "unset key\n" : "set key below horizontal box opaque\n") << kTimePalette;
   if (!in.resonance) {
     b << "set title ARG4.\": α-β rosette (integration-frame axes)\" noenhanced\n"
       << "set xlabel \"sideslip β (deg)\"\nset ylabel \"angle of attack α (deg)\"\n"
@@ -276,28 +269,24 @@ TrajectoryColumns ReadTrajectoryColumns(const std::filesystem::path& path) {
       ReadCsvHeader(path, "a trajectory.csv written by sixdof run (empty or unreadable)");
   TrajectoryColumns columns;
   std::vector<InputIssue> issues;
-  const auto find = [&](const char* name, int* column) {
+  const auto find = [&](const char* name, int* column, bool required) {
     for (std::size_t i = 0; i < names.size(); ++i)
       if (names[i] == name) *column = static_cast<int>(i) + 1;
-    if (*column == 0)
+    if (*column == 0 && required)
       issues.push_back({path.string(), name, 1, "",
                         "a column of that name in the header (trajectory.csv of sixdof run)"});
   };
-  find("time_s", &columns.time);
-  find("total_aoa_deg", &columns.total_aoa);
-  find("aoa_deg", &columns.aoa);
-  find("sideslip_deg", &columns.sideslip);
-  if (!issues.empty()) throw InputError(issues);
+  find("time_s", &columns.time, true);
+  find("total_aoa_deg", &columns.total_aoa, true);
+  find("aoa_deg", &columns.aoa, true);
+  find("sideslip_deg", &columns.sideslip, true);
   // The flight figures' columns: a figure whose columns `--columns` left out is not drawn.
-  const auto optional = [&](const char* name, int* column) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == name) *column = static_cast<int>(i) + 1;
-  };
-  optional("altitude_m", &columns.altitude);
-  optional("downrange_m", &columns.downrange);
-  optional("mach", &columns.mach);
-  optional("airspeed_mps", &columns.airspeed);
-  optional("p_radps", &columns.spin);
+  find("altitude_m", &columns.altitude, false);
+  find("downrange_m", &columns.downrange, false);
+  find("mach", &columns.mach, false);
+  find("airspeed_mps", &columns.airspeed, false);
+  find("p_radps", &columns.spin, false);
+  if (!issues.empty()) throw InputError(issues);
   return columns;
 }
 

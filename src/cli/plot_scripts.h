@@ -21,6 +21,20 @@
 
 namespace sixdof::cli {
 
+// Colours of the run figures (the fit's and Monte Carlo's have their own): blue the
+// simulation, red resonance / theory, orange and grey further curves, sand the resonance band;
+// time along the flight from dark blue at launch to dark red at the end.
+namespace run_figure {
+inline constexpr const char* kBlue = "#08519c";
+inline constexpr const char* kRed = "#b2182b";
+inline constexpr const char* kOrange = "#e08214";
+inline constexpr const char* kGrey = "#4d4d4d";
+inline constexpr const char* kBand = "#fde0b6";
+inline constexpr const char* kTimePalette =
+    "set palette defined (0 \"#1a237e\", 0.3 \"#0288d1\", 0.5 \"#2e7d32\", 0.7 \"#f9a825\", "
+    "0.85 \"#e65100\", 1 \"#b71c1c\")\nset cblabel \"time (s)\"\n";
+}  // namespace run_figure
+
 /// 1-based column numbers of trajectory.csv that the plots read.
 struct TrajectoryColumns {
   int time = 0, total_aoa = 0, aoa = 0, sideslip = 0;
