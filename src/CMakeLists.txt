@@ -58,7 +58,9 @@ function(sixdof_library_settings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen Ceres::ceres
-    PRIVATE tomlplusplus::tomlplusplus NLopt::nlopt PkgConfig::IPOPT)
+    PRIVATE tomlplusplus::tomlplusplus NLopt::nlopt PkgConfig::IPOPT
+    # header-only, in .cc files only (core/json_writer.cc): nothing for a user to link or find
+    $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
   if(SIXDOF_WITH_MPI)
     target_link_libraries(${target} PRIVATE MPI::MPI_CXX)
     target_compile_definitions(${target} PRIVATE SIXDOF_WITH_MPI=1)

@@ -1,102 +1,102 @@
 #include "sixdof/core/json_writer.h"
 
 #include <cmath>
-#include <cstdio>
+#include <stdexcept>
+#include <vector>
 
-#include "sixdof/core/format_number.h"
+#include <nlohmann/json.hpp>
 
 namespace sixdof {
-namespace {
 
-std::string Quote(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
+/// The document and the containers open in it, innermost last. Only the innermost one grows,
+/// so the pointers to the outer ones (elements of their parents) stay valid.
+struct JsonWriter::Tree {
+  nlohmann::ordered_json root;
+  std::vector<nlohmann::ordered_json*> open;
+  bool started = false;
+
+  /// Places `value` as the next member or element; the placed value.
+  nlohmann::ordered_json* Add(std::string_view key, nlohmann::ordered_json value) {
+    if (open.empty()) {
+      if (started) throw std::logic_error("JsonWriter: a second document value");
+      started = true;
+      root = std::move(value);
+      return &root;
     }
+    nlohmann::ordered_json& parent = *open.back();
+    if (parent.is_array()) {
+      parent.push_back(std::move(value));
+      return &parent.back();
+    }
+    const std::string name(key);
+    if (parent.contains(name)) throw std::logic_error("JsonWriter: member '" + name + "' written twice");
+    parent[name] = std::move(value);
+    return &parent[name];
   }
-  return out + "\"";
-}
 
-}  // namespace
-
-void JsonWriter::Prefix(std::string_view key) {
-  if (!first_.empty()) {
-    if (!first_.back()) text_ += ',';
-    first_.back() = false;
-    text_ += '\n';
-    text_.append(2 * first_.size(), ' ');
+  void Close(bool array) {
+    if (open.empty() || open.back()->is_array() != array)
+      throw std::logic_error("JsonWriter: End does not match the open container");
+    open.pop_back();
   }
-  if (!key.empty()) text_ += Quote(key) + ": ";
-}
+};
+
+JsonWriter::JsonWriter() : tree_(std::make_unique<Tree>()) {}
+JsonWriter::~JsonWriter() = default;
+JsonWriter::JsonWriter(JsonWriter&&) noexcept = default;
+JsonWriter& JsonWriter::operator=(JsonWriter&&) noexcept = default;
 
 JsonWriter& JsonWriter::BeginObject(std::string_view key) {
-  Prefix(key);
-  text_ += '{';
-  first_.push_back(true);
+  tree_->open.push_back(tree_->Add(key, nlohmann::ordered_json::object()));
   return *this;
 }
 
 JsonWriter& JsonWriter::EndObject() {
-  const bool empty = first_.back();
-  first_.pop_back();
-  if (!empty) {
-    text_ += '\n';
-    text_.append(2 * first_.size(), ' ');
-  }
-  text_ += '}';
+  tree_->Close(false);
   return *this;
 }
 
 JsonWriter& JsonWriter::BeginArray(std::string_view key) {
-  Prefix(key);
-  text_ += '[';
-  first_.push_back(true);
+  tree_->open.push_back(tree_->Add(key, nlohmann::ordered_json::array()));
   return *this;
 }
 
-JsonWriter& JsonWriter::EndArray() { return EndObject(), text_.back() = ']', *this; }
+JsonWriter& JsonWriter::EndArray() {
+  tree_->Close(true);
+  return *this;
+}
 
 JsonWriter& JsonWriter::Number(std::string_view key, double value) {
-  Prefix(key);
-  text_ += std::isfinite(value) ? FormatNumber(value) : "null";
+  if (std::isfinite(value)) {
+    tree_->Add(key, value);
+  } else {
+    tree_->Add(key, nullptr);
+  }
   return *this;
 }
 
 JsonWriter& JsonWriter::Integer(std::string_view key, long long value) {
-  Prefix(key);
-  text_ += std::to_string(value);
+  tree_->Add(key, value);
   return *this;
 }
 
 JsonWriter& JsonWriter::String(std::string_view key, std::string_view value) {
-  Prefix(key);
-  text_ += Quote(value);
+  tree_->Add(key, std::string(value));
   return *this;
 }
 
 JsonWriter& JsonWriter::Bool(std::string_view key, bool value) {
-  Prefix(key);
-  text_ += value ? "true" : "false";
+  tree_->Add(key, value);
   return *this;
 }
 
 JsonWriter& JsonWriter::Null(std::string_view key) {
-  Prefix(key);
-  text_ += "null";
+  tree_->Add(key, nullptr);
   return *this;
+}
+
+std::string JsonWriter::str() const {
+  return tree_->root.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace sixdof
