@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "cli/exit_codes.h"
+#include "cli/progress.h"
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/input/nearest_name.h"
@@ -85,6 +88,17 @@ std::string FlightLine(const FlightSummary& f) {
   return line.str();
 }
 
+/// The progress of a long run on `status`: "sixdof run: t = 12.50 s of 30 s (42 %), 5231 steps".
+std::function<void(double, long)> RunProgress(const Scenario<double>& scenario, StatusLine* status) {
+  const double t0 = scenario.initial_time_s, t_end = scenario.termination.time_s;
+  return [status, t0, t_end](double t_s, long steps) {
+    char line[160];
+    std::snprintf(line, sizeof line, "sixdof run: t = %.2f s of %.6g s (%.0f %%), %ld steps", t_s,
+                  t_end, 100.0 * (t_s - t0) / (t_end - t0), steps);
+    status->Update(line);
+  };
+}
+
 }  // namespace
 
 void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
@@ -107,7 +121,7 @@ void SetUpRunCommand(CLI::App& app, RunCommandOptions& options) {
   run->add_flag("--resonance", options.resonance,
                 "Also write resonance.csv (linear theory along the trajectory) and the "
                 "resonance crossings in summary.json (as [analysis] resonance = true)");
-  run->add_flag("--quiet", options.quiet, "Print nothing but errors");
+  AddVerbosityFlags(run, options.quiet, options.verbose);
   AddInputPolicyFlags(run, options.input);
 }
 
@@ -126,7 +140,10 @@ int RunRunCommand(const RunCommandOptions& options) {
   Scenario<double> scenario = PrepareRun(spec, run_options);
   OutputSet files(out);
   files.Lock();
+  StatusLine status(VerbosityOf(options.quiet, options.verbose));
+  scenario.integrator.progress = RunProgress(scenario, &status);
   const RunResult run = RunScenario(std::move(scenario), run_options);
+  status.Finish();
   if (InterruptRequested()) {
     std::cerr << "sixdof run: interrupted (signal " << InterruptSignal() << "); nothing written\n";
     return ExitInterrupted();

@@ -1,6 +1,7 @@
 #pragma once
 // `sixdof run PROBLEM.toml [--out DIR] [--set key.path=value]... [--columns a,b,...]
-// [--resonance]`
+// [--resonance] [--quiet | --verbose]`; a run that lasts over a second shows its progress
+// (simulated time, steps) on stderr
 
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct RunCommandOptions {
   std::vector<std::string> columns;  ///< trajectory.csv columns to write; empty: all
   bool resonance = false;  ///< also resonance.csv + summary "resonance" ([analysis] resonance)
   bool quiet = false;
+  bool verbose = false;  ///< a progress line every second of a long run (cli/progress.h)
 };
 
 void SetUpRunCommand(CLI::App& app, RunCommandOptions& options);

@@ -45,12 +45,18 @@ class Driver {
 
   /// The initial point: false when it is not finite (the run has ended).
   bool Start();
-  /// Whether the wall-time guard is exceeded (the clock is read every 256 passes).
+  /// Whether the wall-time guard is exceeded, and the progress report when one is due (the
+  /// clock is read every 256 passes).
   bool OverTime() {
-    if (s_.integrator.max_wall_time_s <= 0.0 || (++passes_ & 255u) != 0) return false;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    return elapsed > s_.integrator.max_wall_time_s;
+    const IntegratorOptions& o = s_.integrator;
+    if ((o.max_wall_time_s <= 0.0 && !o.progress) || (++passes_ & 255u) != 0) return false;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - started_).count();
+    if (o.progress && elapsed >= next_progress_s_) {  // IntegratorOptions::progress
+      next_progress_s_ = elapsed + o.progress_every_s;
+      o.progress(Value(stepper_.t()), result_.stats.steps);
+    }
+    return o.max_wall_time_s > 0.0 && elapsed > o.max_wall_time_s;
   }
   /// One committed step (see driver.h).
   Next Process(const StepView<T>& step);
@@ -88,6 +94,7 @@ class Driver {
   StateVector<T> y_cut_;  ///< the state where a switching event cut the step
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   unsigned passes_ = 0;
+  double next_progress_s_ = s_.integrator.progress_every_s;  ///< wall time of the next report
 };
 
 template <typename T, typename StepperT, typename Termination>

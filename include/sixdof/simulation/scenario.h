@@ -2,6 +2,7 @@
 // A ready-to-run simulation: model, initial state and the driver's options. Built from a
 // problem file by problem/build_scenario.h, or directly by library users and tests.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct IntegratorOptions {
   /// > 0: a run whose wall time exceeds this stops with status kTimeLimit (a guard against a
   /// problem that would run for hours; problem files get the input policy's max_run_time_s).
   double max_wall_time_s = 0.0;
+  /// Set: called with the time reached and the steps taken once the run has lasted
+  /// progress_every_s of wall time, then every progress_every_s (a short run: never); the
+  /// CLI's progress line of `sixdof run`. Not called from studies' evaluations.
+  std::function<void(double t_s, long steps)> progress;
+  double progress_every_s = 1.0;
   int orthogonality_iterations = 3;
   // kFnol3 (simulation/fnol3.h); its initial step G (ENE = 0: every step) is fixed_step_s.
   int fnol3_mode = 2;                ///< J = KY(3): 1 Runge-Kutta, 2 then Adams-Moulton, 3 no adjustment

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "sixdof/dynamics/initial_state.h"
 #include "sixdof/simulation/output_row.h"
@@ -60,6 +62,39 @@ TEST(DriverTest, AStepCutByASwitchingEventIsSampledAsAStepWithEveryStepper) {
     EXPECT_EQ(force_above, 0.0);
     EXPECT_EQ(r.final_sample().time_s, 1.0);
   }
+}
+
+}  // namespace
+}  // namespace sixdof
+
+namespace sixdof {
+namespace {
+
+// IntegratorOptions::progress (the progress line of `sixdof run`): with progress_every_s = 0
+// it is called at every clock reading (every 256 steps), with the time and steps so far, and
+// the run's result does not depend on it; a run shorter than progress_every_s never calls it.
+TEST(DriverTest, TheProgressHookReportsTimeAndStepsWithoutChangingTheRun) {
+  Scenario<double> s = Climb(IntegratorMethod::kRk4);
+  s.integrator.fixed_step_s = 1e-4;  // 10000 steps
+  s.output.every_steps = 100;
+  const SimulationResult<double> plain = Simulate(s);
+  std::vector<std::pair<double, long>> reports;
+  s.integrator.progress = [&](double t_s, long steps) { reports.emplace_back(t_s, steps); };
+  s.integrator.progress_every_s = 1e9;
+  const SimulationResult<double> quick = Simulate(s);
+  ASSERT_TRUE(quick.ok()) << quick.message;
+  EXPECT_EQ(quick.stats.steps, plain.stats.steps);
+  EXPECT_EQ(quick.final_sample().state, plain.final_sample().state);
+  EXPECT_TRUE(reports.empty());
+  s.integrator.progress_every_s = 0.0;
+  Simulate(s);
+  ASSERT_GE(reports.size(), 30u);  // 10000 steps / 256
+  for (std::size_t i = 1; i < reports.size(); ++i) {
+    EXPECT_GT(reports[i].first, reports[i - 1].first);
+    EXPECT_GT(reports[i].second, reports[i - 1].second);
+  }
+  EXPECT_LE(reports.back().first, 1.0);
+  EXPECT_LE(reports.back().second, quick.stats.steps);
 }
 
 }  // namespace
