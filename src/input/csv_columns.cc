@@ -15,40 +15,10 @@ namespace {
 constexpr std::size_t kMaxIssues = 20;
 
 std::string Trim(std::string_view s) {
-  const std::size_t first = s.find_first_not_of(" \t");
+  const std::size_t first = s.find_first_not_of(" \t\r");
   if (first == std::string_view::npos) return "";
-  const std::size_t last = s.find_last_not_of(" \t");
+  const std::size_t last = s.find_last_not_of(" \t\r");
   return std::string(s.substr(first, last - first + 1));
-}
-
-/// Cells of a CSV line: separated by commas outside double quotes, trimmed, quotes removed
-/// ("" inside quotes is one quote).
-std::vector<std::string> SplitCsv(std::string_view line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(Trim(cell));
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  cells.push_back(Trim(cell));
-  return cells;
 }
 
 /// A header cell that can be a column name: letters, digits and '_', at most 64 characters.
@@ -57,23 +27,18 @@ bool LooksLikeColumnName(const std::string& cell) {
          std::all_of(cell.begin(), cell.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
 }
 
-bool Skipped(std::string_view line) {
-  const std::string t = Trim(line);
-  return t.empty() || t[0] == '#';
-}
-
 /// The header line and the column of each request (npos: absent).
 std::vector<std::size_t> ReadHeader(const std::vector<std::string_view>& lines,
                                     const std::string& file, const std::string& key_prefix,
                                     const std::vector<CsvColumnRequest>& requests,
                                     std::size_t* index, CsvColumns* out) {
-  while (*index < lines.size() && Skipped(lines[*index])) ++*index;
+  *index = FindCsvHeader(lines);
   if (*index == lines.size()) {
     throw InputError(InputIssue{file, key_prefix, 0, "",
                                 "a header line naming the columns (the file has none)"});
   }
   out->header_line = static_cast<int>(*index) + 1;
-  out->header = SplitCsv(lines[*index]);
+  out->header = SplitCsvLine(lines[*index]);
   const std::vector<std::string>& cells = out->header;
   std::vector<std::size_t> column(requests.size(), std::string::npos);
   std::vector<InputIssue> issues;
@@ -106,6 +71,45 @@ std::vector<std::size_t> ReadHeader(const std::vector<std::string_view>& lines,
 
 }  // namespace
 
+std::vector<std::string> SplitCsvLine(std::string_view line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(Trim(cell));
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  cells.push_back(Trim(cell));
+  return cells;
+}
+
+bool IsCsvSkippedLine(std::string_view line) {
+  const std::string t = Trim(line);
+  return t.empty() || t[0] == '#';
+}
+
+std::size_t FindCsvHeader(const std::vector<std::string_view>& lines) {
+  std::size_t index = 0;
+  while (index < lines.size() && IsCsvSkippedLine(lines[index])) ++index;
+  return index;
+}
+
 bool ParseFiniteNumber(std::string_view s, double* out) {
   if (s.size() > 1 && s.front() == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
   double v = 0.0;
@@ -134,14 +138,14 @@ CsvColumns ReadCsvColumns(const std::vector<std::string_view>& lines, const std:
   for (std::size_t c : column) out.present.push_back(c != std::string::npos);
   std::vector<InputIssue> issues;
   for (std::size_t li = index + 1; li < lines.size() && issues.size() < kMaxIssues; ++li) {
-    if (Skipped(lines[li])) continue;
+    if (IsCsvSkippedLine(lines[li])) continue;
     const int line = static_cast<int>(li) + 1;
     if (out.rows() == max_rows) {
       throw InputError(InputIssue{file, key_prefix, line, "",
                                   "a file of at most " + std::to_string(max_rows) +
                                       " data rows (--max-table-points raises the limit)"});
     }
-    const std::vector<std::string> cells = SplitCsv(lines[li]);
+    const std::vector<std::string> cells = SplitCsvLine(lines[li]);
     if (cells.size() != out.header.size()) {
       issues.push_back({file, key_prefix + " row", line, std::to_string(cells.size()) + " cells",
                         std::to_string(out.header.size()) + " cells, as in the header on line " +

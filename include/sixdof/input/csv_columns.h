@@ -1,7 +1,9 @@
 #pragma once
 // The one reader of named numeric columns in a CSV input file (aerodynamic tables, sounding
 // and wind files): the header line, the columns a reader asks for, and their numbers per
-// row, every malformed cell an issue naming the file, line, column and text.
+// row, every malformed cell an issue naming the file, line, column and text. Its splitter and
+// number rule are those of every other CSV reader too (measurements, thrust curves, the
+// result files that the plots and the export read).
 //
 // Format: lines that are blank or start with '#' (after blanks) are skipped; the first other
 // line is the header. Cells are separated by commas outside double quotes, surrounding blanks
@@ -48,6 +50,17 @@ CsvColumns ReadCsvColumns(const std::vector<std::string_view>& lines, const std:
                           const std::string& key_prefix,
                           const std::vector<CsvColumnRequest>& requests,
                           std::size_t max_rows = std::numeric_limits<std::size_t>::max());
+
+/// The cells of one CSV line (the format above): separated by commas outside double quotes,
+/// blanks and a '\r' around a cell dropped, the quotes removed ("" inside quotes is one
+/// quote). A line without a comma is one cell; an empty line is one empty cell.
+std::vector<std::string> SplitCsvLine(std::string_view line);
+
+/// A line that is blank or starts with '#' (after blanks): neither the header nor a row.
+bool IsCsvSkippedLine(std::string_view line);
+
+/// The index in `lines` of the header (the first line not skipped), lines.size() when none.
+std::size_t FindCsvHeader(const std::vector<std::string_view>& lines);
 
 /// A whole cell as a finite number (C locale, an optional leading '+'): the cells' number rule.
 bool ParseFiniteNumber(std::string_view text, double* out);
