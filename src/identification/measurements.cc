@@ -1,6 +1,5 @@
 #include "sixdof/identification/measurements.h"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -8,6 +7,8 @@
 #include <map>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/csv_columns.h"
+#include "sixdof/input/fortran_fields.h"
 #include "sixdof/input/input_file.h"
 #include "sixdof/core/format_number.h"
 #include "sixdof/problem/problem_schema.h"
@@ -19,35 +20,12 @@ namespace {
 constexpr std::string_view kSigmaSuffix = "_sigma";
 constexpr std::size_t kMaxIssues = 20;  // enough to fix a file, not a flood
 
-std::string_view Trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r");
-  return text.substr(first, last - first + 1);
-}
-
-std::vector<std::string_view> SplitCells(std::string_view line) {
-  std::vector<std::string_view> cells;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(Trim(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
-    if (comma == std::string_view::npos) return cells;
-    start = comma + 1;
-  }
-}
-
 bool IsMissing(std::string_view cell) { return cell.empty() || cell == "NA"; }
 
-/// The number a cell holds, or nullopt when it is not exactly one finite number.
+/// The number a cell holds (csv_columns.h's rule), or nullopt when it is not one finite number.
 std::optional<double> ParseNumber(std::string_view cell) {
   double value = 0.0;
-  const char* first = cell.data();
-  if (!cell.empty() && cell.front() == '+') ++first;
-  const auto [end, ec] = std::from_chars(first, cell.data() + cell.size(), value);
-  if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
+  if (!ParseFiniteNumber(cell, &value)) return std::nullopt;
   return value;
 }
 
@@ -123,21 +101,16 @@ namespace {
 /// Header and data lines (not blank, not a # comment), with their line numbers.
 std::vector<std::pair<int, std::string_view>> DataLines(std::string_view text) {
   std::vector<std::pair<int, std::string_view>> lines;
-  std::size_t start = 0;
-  int number = 0;
-  while (start < text.size()) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    ++number;
-    const std::string_view line = Trim(text.substr(start, end - start));
-    if (!line.empty() && line.front() != '#') lines.emplace_back(number, line);
-    start = end + 1;
+  const std::vector<std::string_view> all = SplitLines(text);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!IsCsvSkippedLine(all[i])) lines.emplace_back(static_cast<int>(i) + 1, all[i]);
   }
   return lines;
 }
 
 /// What each header column is: time, an observable (its index in m.columns), or its sigma.
 struct HeaderLayout {
-  std::vector<std::string_view> names;
+  std::vector<std::string> names;
   int time_column = -1;
   std::vector<int> role;       ///< index into m.columns, or -1 for time
   std::vector<bool> is_sigma;
@@ -171,7 +144,7 @@ void ReadSigmaColumns(int header_line, const std::map<std::string, std::size_t, 
 HeaderLayout ReadHeader(int header_line, std::string_view header_text, MeasurementSet* m,
                         IssueList* issues) {
   HeaderLayout h;
-  h.names = SplitCells(header_text);
+  h.names = SplitCsvLine(header_text);
   h.role.assign(h.names.size(), -1);
   h.is_sigma.assign(h.names.size(), false);
   std::map<std::string, std::size_t, std::less<>> seen;
@@ -209,7 +182,7 @@ HeaderLayout ReadHeader(int header_line, std::string_view header_text, Measureme
 /// One data row into m (its time, then its values and sigmas); issues for bad cells.
 void ReadRow(int line, std::string_view row_text, const HeaderLayout& h, MeasurementSet* m,
              IssueList* issues) {
-  const std::vector<std::string_view> cells = SplitCells(row_text);
+  const std::vector<std::string> cells = SplitCsvLine(row_text);
   if (cells.size() != h.names.size()) {
     issues->Add(line, "row", std::string(row_text),
                 std::to_string(h.names.size()) + " comma-separated cells, one per header column (found " +

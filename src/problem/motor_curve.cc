@@ -10,6 +10,7 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
+#include "sixdof/input/csv_columns.h"
 #include "sixdof/input/fortran_fields.h"
 #include "sixdof/input/input_file.h"
 
@@ -44,22 +45,15 @@ bool ParseNumber(std::string_view s, double* out) {
   return ec == std::errc() && ptr == s.data() + s.size() && !s.empty();
 }
 
-std::vector<std::string_view> SplitFields(std::string_view s, char separator) {
-  std::vector<std::string_view> fields;
-  if (separator == ',') {
-    std::size_t start = 0;
-    for (std::size_t comma; (comma = s.find(',', start)) != std::string_view::npos; start = comma + 1) {
-      fields.push_back(Trim(s.substr(start, comma - start)));
-    }
-    fields.push_back(Trim(s.substr(start)));
-    return fields;
-  }
+/// The blank-separated fields of a RASP line (a CSV line is split by SplitCsvLine).
+std::vector<std::string> SplitBlanks(std::string_view s) {
+  std::vector<std::string> fields;
   std::size_t i = 0;
   while (i < s.size()) {
     while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
     const std::size_t start = i;
     while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-    if (i > start) fields.push_back(s.substr(start, i - start));
+    if (i > start) fields.emplace_back(s.substr(start, i - start));
   }
   return fields;
 }
@@ -69,9 +63,8 @@ class PointReader {
  public:
   explicit PointReader(std::string display_name) : display_(std::move(display_name)) {}
 
-  /// One point line: exactly two numbers separated by `separator` (',' or blanks).
-  void Add(std::string_view text, int line, char separator) {
-    const std::vector<std::string_view> fields = SplitFields(text, separator);
+  /// One point line `text`, split into `fields`: exactly two numbers.
+  void Add(std::string_view text, int line, const std::vector<std::string>& fields) {
     double t = 0.0, f = 0.0;
     if (fields.size() != 2 || !ParseNumber(fields[0], &t) || !ParseNumber(fields[1], &f)) {
       if (issues_.size() < kMaxIssues) issues_.push_back({display_, "", line, Echo(Trim(text)), kPointExpected});
@@ -104,14 +97,14 @@ class PointReader {
 };
 
 EngHeader ParseEngHeader(std::string_view text, int line, const std::string& display) {
-  const std::vector<std::string_view> f = SplitFields(text, ' ');
+  const std::vector<std::string> f = SplitBlanks(text);
   EngHeader h;
   h.line = line;
   bool ok = f.size() == 7;
   if (ok) {
-    h.name = std::string(f[0]);
-    h.delays = std::string(f[3]);
-    h.manufacturer = std::string(f[6]);
+    h.name = f[0];
+    h.delays = f[3];
+    h.manufacturer = f[6];
     for (auto [field, out] : {std::pair{f[1], &h.diameter_mm}, std::pair{f[2], &h.length_mm},
                               std::pair{f[4], &h.propellant_kg}, std::pair{f[5], &h.total_kg}}) {
       ok = ok && ParseNumber(field, out) && std::isfinite(*out) && *out >= 0.0;
@@ -137,7 +130,7 @@ ThrustCurveFile ReadEng(const std::vector<std::string_view>& lines, const std::s
       reader.result().header = ParseEngHeader(text, line, display);
       header_read = true;
     } else {
-      reader.Add(text, line, ' ');
+      reader.Add(text, line, SplitBlanks(text));
     }
   }
   if (!header_read) {
@@ -153,14 +146,14 @@ ThrustCurveFile ReadCsv(const std::vector<std::string_view>& lines, const std::s
   PointReader reader(display);
   bool header_read = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (IsCsvSkippedLine(lines[i])) continue;
     const std::string_view text = Trim(lines[i]);
-    if (text.empty() || text.front() == '#') continue;
     const int line = static_cast<int>(i) + 1;
+    const std::vector<std::string> cells = SplitCsvLine(text);
     if (header_read) {
-      reader.Add(text, line, ',');
+      reader.Add(text, line, cells);
       continue;
     }
-    const std::vector<std::string_view> cells = SplitFields(text, ',');
     if (cells.size() != 2 || cells[0] != "time_s" || cells[1] != "thrust_n") {
       throw InputError(InputIssue{display, "header", line, Echo(text),
                                   std::string("the header ") + kCsvHeader +

@@ -6,9 +6,10 @@
 #include <fstream>
 #include <iterator>
 #include <set>
-#include <sstream>
 
 #include "problem/table_section_input.h"
+#include "sixdof/input/csv_columns.h"
+#include "sixdof/input/fortran_fields.h"
 #include "sixdof/input/input_file.h"
 #include "sixdof/input/read_context.h"
 #include "sixdof/input/value_text.h"
@@ -39,28 +40,17 @@ std::vector<std::string> AxesInHeader(const std::filesystem::path& path,
   } catch (const InputError&) {
     return axis_names;  // ReadTableCsv reports it
   }
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::set<std::string> columns;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) {
-      const auto begin = cell.find_first_not_of(" \t\"");
-      const auto end = cell.find_last_not_of(" \t\r\"");
-      if (begin != std::string::npos) columns.insert(cell.substr(begin, end - begin + 1));
-    }
-    std::vector<std::string> axes;
-    for (const std::string& name : axis_names) {
-      if (!columns.count(name)) break;
-      axes.push_back(name);
-    }
-    if (!axes.empty()) return axes;
-    break;
+  const std::vector<std::string_view> lines = SplitLines(text);
+  const std::size_t header = FindCsvHeader(lines);
+  if (header == lines.size()) return axis_names;
+  const std::vector<std::string> cells = SplitCsvLine(lines[header]);
+  const std::set<std::string> columns(cells.begin(), cells.end());
+  std::vector<std::string> axes;
+  for (const std::string& name : axis_names) {
+    if (!columns.count(name)) break;
+    axes.push_back(name);
   }
-  return axis_names;
+  return axes.empty() ? axis_names : axes;
 }
 
 /// The first non-blank card at or after `card` (1-based), or 0.
