@@ -18,6 +18,7 @@
 #include "cli/validators.h"
 #include "sixdof/core/error.h"
 #include "sixdof/core/output_set.h"
+#include "sixdof/input/csv_columns.h"
 #include "sixdof/input/input_file.h"
 #include "sixdof/montecarlo/load_montecarlo.h"
 
@@ -30,18 +31,6 @@ constexpr std::size_t kMaxLinePoints = 5000;  // Google Earth draws longer lines
 const char* const kTrajectoryWhat = "trajectory.csv written by sixdof run";
 const char* const kSamplesWhat = "samples.csv written by sixdof montecarlo";
 
-/// The comma-separated fields of a line (no quotes in trajectory.csv), a final '\r' dropped.
-std::vector<std::string_view> SplitLine(std::string_view line) {
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  std::vector<std::string_view> fields;
-  for (std::size_t from = 0;;) {
-    const std::size_t comma = line.find(',', from);
-    fields.push_back(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from));
-    if (comma == std::string_view::npos) return fields;
-    from = comma + 1;
-  }
-}
-
 /// Every row's latitude, longitude and altitude of trajectory.csv (read line by line: it may
 /// be long); InputError naming the file, line and column when it is missing or malformed.
 std::vector<GeoPoint> ReadTrajectory(const fs::path& file) {
@@ -52,7 +41,7 @@ std::vector<GeoPoint> ReadTrajectory(const fs::path& file) {
   std::string line;
   if (!in || !std::getline(in, line))
     throw InputError(InputIssue{file.string(), "", 1, "", std::string(kTrajectoryWhat) + " (empty or unreadable)"});
-  const std::vector<std::string_view> header = SplitLine(line);
+  const std::vector<std::string> header = SplitCsvLine(line);
   const char* const names[3] = {"latitude_deg", "longitude_deg", "altitude_m"};
   std::size_t columns[3] = {0, 0, 0};
   std::vector<InputIssue> issues;
@@ -68,15 +57,13 @@ std::vector<GeoPoint> ReadTrajectory(const fs::path& file) {
   std::vector<GeoPoint> points;
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty() || line == "\r") continue;
-    const std::vector<std::string_view> fields = SplitLine(line);
+    const std::vector<std::string> fields = SplitCsvLine(line);
     double value[3];
     for (int k = 0; k < 3; ++k) {
-      const std::string cell = columns[k] < fields.size() ? std::string(fields[columns[k]]) : std::string();
-      const auto number_value = ParseNumber(cell);
-      if (!number_value || !std::isfinite(*number_value))
+      const std::string cell = columns[k] < fields.size() ? fields[columns[k]] : std::string();
+      if (!ParseFiniteNumber(cell, &value[k]))
         throw InputError(InputIssue{file.string(), names[k], number, cell,
                                     std::string("a finite number in every row (") + kTrajectoryWhat + ")"});
-      value[k] = *number_value;
     }
     points.push_back({value[0], value[1], value[2]});
   }

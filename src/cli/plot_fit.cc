@@ -9,6 +9,7 @@
 
 #include "cli/gnuplot_runner.h"
 #include "sixdof/core/error.h"
+#include "sixdof/input/csv_columns.h"
 #include "sixdof/simulation/output_row.h"
 
 namespace sixdof::cli {
@@ -49,13 +50,13 @@ std::vector<std::pair<std::string, std::vector<std::string>>> ReadLayout(const f
   std::getline(in, line);
   std::vector<std::pair<std::string, std::vector<std::string>>> layout;
   while (std::getline(in, line)) {
-    const auto a = line.find(',');
-    const auto b = line.find(',', a + 1);
-    if (a == std::string::npos || b == std::string::npos) continue;
-    const std::string flight = line.substr(0, a), column = line.substr(a + 1, b - a - 1);
+    const std::vector<std::string> cells = SplitCsvLine(line);
+    if (cells.size() < 3) continue;
+    const std::string& flight = cells[0];
+    const std::string& column = cells[1];
     if (!IsFlightName(flight) || !IsOutputColumn(column)) {
       throw InputError(InputIssue{residuals.string(), "", static_cast<int>(layout.size()) + 2,
-                                  line.substr(0, b),
+                                  flight + "," + column,
                                   "a flight name of letters, digits, '_', '-', '.' and a "
                                   "trajectory.csv column (residuals.csv of sixdof fit)"});
     }

@@ -10,6 +10,7 @@
 #include "cli/plot_scripts.h"
 #include "cli/result_text.h"
 #include "sixdof/core/error.h"
+#include "sixdof/input/csv_columns.h"
 
 namespace sixdof::cli {
 namespace {
@@ -53,7 +54,7 @@ std::vector<std::string> FirstFields(const fs::path& file) {
   std::vector<std::string> fields;
   std::string line;
   std::getline(in, line);
-  while (std::getline(in, line)) fields.push_back(line.substr(0, line.find(',')));
+  while (std::getline(in, line)) fields.push_back(SplitCsvLine(line).front());
   return fields;
 }
 

@@ -8,6 +8,7 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/core/format_number.h"
+#include "sixdof/input/csv_columns.h"
 
 namespace sixdof::cli {
 namespace {
@@ -255,13 +256,7 @@ std::vector<std::string> ReadCsvHeader(const std::filesystem::path& file, const 
   std::ifstream in(file);
   std::string header;
   if (!in || !std::getline(in, header)) throw InputError(InputIssue{file.string(), "", 1, "", expected});
-  std::vector<std::string> names;
-  std::stringstream cells(header);
-  for (std::string cell; std::getline(cells, cell, ',');) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    names.push_back(cell);
-  }
-  return names;
+  return SplitCsvLine(header);
 }
 
 TrajectoryColumns ReadTrajectoryColumns(const std::filesystem::path& path) {

@@ -89,7 +89,7 @@ std::string RelativeTo(const std::optional<std::filesystem::path>& file, const s
 /// it has; `in.resonance` adds p_r and p_ss to the spin figure.
 std::vector<PlotScript> MakeFlightPlotScripts(const PlotInput& in, const std::filesystem::path& out_dir);
 
-/// The column names of a CSV file's header line (trailing blanks and CR dropped); InputError
+/// The column names of a CSV file's first line (SplitCsvLine of csv_columns.h); InputError
 /// naming the file, with `expected` (what the file should be), when it has no header.
 std::vector<std::string> ReadCsvHeader(const std::filesystem::path& file, const std::string& expected);
 
