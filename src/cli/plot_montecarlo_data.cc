@@ -1,6 +1,7 @@
 #include "cli/plot_montecarlo_data.h"
 
 #include "cli/result_text.h"
+#include "sixdof/input/csv_columns.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -49,11 +50,11 @@ std::vector<Row> ReadTable(const fs::path& file, const Row& columns, const std::
   std::ifstream in(file, std::ios::binary);
   const std::string expected = what + " with the columns " + Join(columns);
   if (!in) throw InputError(InputIssue{file.string(), "", 0, "", expected + " (no such file)"});
-  if (!NextCsvRecord(in, header) ||
+  if (!ReadCsvRecord(in, header) ||
       !std::all_of(columns.begin(), columns.end(), [&](const auto& c) { return Find(*header, c) > 0; }))
     throw InputError(InputIssue{file.string(), "", 1, Join(*header), expected});
   std::vector<Row> rows;
-  for (Row f; NextCsvRecord(in, &f);)
+  for (Row f; ReadCsvRecord(in, &f);)
     if (f.size() > 1 || !f[0].empty()) rows.push_back(f);
   return rows;
 }
@@ -99,9 +100,9 @@ long ScanSamples(const fs::path& file, int status, int north, int east, std::vec
                  Box* box) {
   std::ifstream in(file, std::ios::binary);
   Row f;
-  NextCsvRecord(in, &f);  // the header
+  ReadCsvRecord(in, &f);  // the header
   long points = 0;
-  while (NextCsvRecord(in, &f)) {
+  while (ReadCsvRecord(in, &f)) {
     if (Text(f, status) != "ok") continue;
     for (Metric& m : *metrics) {
       const double v = Cell(f, m.column);

@@ -9,24 +9,6 @@
 
 namespace sixdof::cli {
 
-/// The next CSV record of `in` (quoted fields may hold commas and line breaks, "" a quote);
-/// *line counts the line breaks read. False at the end.
-bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line) {
-  std::streambuf* buf = in.rdbuf();
-  fields->assign(1, "");
-  bool quoted = false, any = false;
-  for (int c; (c = buf->sbumpc()) != std::char_traits<char>::eof();) {
-    any = true;
-    if (c == '\n' && line != nullptr) ++*line;
-    if (quoted && c == '"' && buf->sgetc() == '"') fields->back() += static_cast<char>(buf->sbumpc());
-    else if (c == '"') quoted = !quoted;
-    else if (!quoted && c == ',') fields->emplace_back();
-    else if (!quoted && c == '\n') break;
-    else if (quoted || c != '\r') fields->back() += static_cast<char>(c);
-  }
-  return any;
-}
-
 std::string FolderName(const std::filesystem::path& dir) {
   std::filesystem::path normal = std::filesystem::absolute(dir).lexically_normal();
   if (normal.filename().empty()) normal = normal.parent_path();

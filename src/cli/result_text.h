@@ -1,9 +1,9 @@
 #pragma once
-// Reading the text files of result folders (for `sixdof plot` and `sixdof export`): CSV records
-// with quoted fields, and the top-level members of summary.json / statistics.json (nlohmann::json).
+// Reading the text files of result folders (for `sixdof plot` and `sixdof export`): the
+// top-level members of summary.json / statistics.json (nlohmann::json). Their CSV files are
+// read with input/csv_columns.h (ReadCsvRecord, SplitCsvLine).
 
 #include <filesystem>
-#include <istream>
 #include <map>
 #include <optional>
 #include <string>
@@ -11,11 +11,6 @@
 #include <vector>
 
 namespace sixdof::cli {
-
-/// The next CSV record of `in` into *fields; false at the end. A field may be quoted ("" is a
-/// quote; commas and line breaks inside, as in samples.csv's message); CR is dropped outside
-/// quotes. *line (if not null) counts the line breaks read.
-bool NextCsvRecord(std::istream& in, std::vector<std::string>* fields, int* line = nullptr);
 
 /// The top-level string and number members of a JSON object that sixdof wrote (read with
 /// nlohmann::json within the input policy's size limit). InputError naming the file, with
