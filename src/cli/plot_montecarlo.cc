@@ -71,6 +71,19 @@ std::string Ok(const std::string& ok, int column) {
   return "((" + ok + ") ? column(" + std::to_string(column) + ") : NaN)";
 }
 
+/// The largest tic step of the 1-2-5 series not above `raw` (> 0).
+double TicStepAtMost(double raw) {
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  return decade * (raw >= 5 * decade ? 5 : raw >= 2 * decade ? 2 : 1);
+}
+
+/// The next step of the 1-2-5 series.
+double NextTicStep(double step) {
+  const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  const double m = step / decade;
+  return decade * (m < 1.5 ? 2 : m < 3.5 ? 5 : 10);
+}
+
 PlotScript ImpactScript(const Files& files, const std::string& ok, int north, int east, long points, Box box) {
   std::ostringstream b, plot;
   plot << "plot ARG1 skip 1 using " << Ok(ok, east) << ":" << north << " with points pointtype 7 "
@@ -123,15 +136,21 @@ PlotScript ImpactScript(const Files& files, const std::string& ok, int north, in
          << (linear ? "6" : "2") << " pointsize 2 linewidth 2" << Rgb(linear ? kLinear[0] : "black")
          << " title \"" << (linear ? "linear " : "") << "mean point\"";
   }
-  // Equal scales: the canvas takes the box's aspect, plus the margins and the key on the right;
-  // the same tic step on both axes (square grid cells), ~80 pixels apart on the shorter one.
+  // Equal scales: the canvas takes the box's aspect, plus the margins and the key on the right.
+  // Tics: on the shorter axis a 1-2-5 step that gives it at least 3 (~80 pixels apart); the
+  // longer axis the same step (square grid cells) unless its labels would come closer than 60
+  // pixels, then the next larger 1-2-5 steps.
   const double aspect = std::clamp((box.e1 - box.e0) / std::max(box.n1 - box.n0, 1e-9), 0.05, 20.0);
   const double width = std::min(660 * aspect, 1300.0), height = width / aspect;
-  const double raw =
-      (aspect < 1 ? box.e1 - box.e0 : box.n1 - box.n0) / std::max(3.0, std::min(width, height) / 80);
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  const double step = decade * (raw <= decade ? 1 : raw <= 2 * decade ? 2 : raw <= 5 * decade ? 5 : 10);
-  if (step > 0 && std::isfinite(step)) b << "set xtics " << Num(step) << "\nset ytics " << Num(step) << "\n";
+  const double short_m = std::min(box.e1 - box.e0, box.n1 - box.n0);
+  const double long_m = std::max(box.e1 - box.e0, box.n1 - box.n0);
+  const double short_step = TicStepAtMost(short_m / std::max(3.0, std::min(width, height) / 80));
+  double long_step = short_step;
+  while (long_step > 0 && long_m / long_step > std::max(width, height) / 60) long_step = NextTicStep(long_step);
+  const bool east_short = box.e1 - box.e0 < box.n1 - box.n0;
+  if (short_step > 0 && std::isfinite(short_step) && std::isfinite(long_step))
+    b << "set xtics " << Num(east_short ? short_step : long_step) << "\nset ytics "
+      << Num(east_short ? long_step : short_step) << "\n";
   b << "set title ARG4.\": impact dispersion (" << points << " ok samples)\" noenhanced\n"
     << "set xlabel \"east (m)\"\nset ylabel \"north (m)\"\nset size ratio -1\nset parametric\n"
     << "set key outside right top box spacing 1.2\nset trange [0:2*pi]\nset samples 200\n"
