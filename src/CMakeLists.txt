@@ -47,18 +47,26 @@ if(SIXDOF_WITH_MPI AND NOT MPI_CXX_FOUND)
   message(FATAL_ERROR "SIXDOF_WITH_MPI is ON but no MPI (C++) was found")
 endif()
 
+# toml++ header-only, compiled into its one translation unit (input/toml_document.cc): no
+# libtomlplusplus.so to load at every start of `sixdof` (issue #16) and nothing for a user of
+# the static library to find or link.
+# (Its include directory is added to the targets below, without its link library.)
+set_source_files_properties(input/toml_document.cc PROPERTIES COMPILE_DEFINITIONS "TOML_HEADER_ONLY=1")
+
 # The compile settings and link dependencies of the library's translation units.
 function(sixdof_library_settings target)
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${target} SYSTEM PRIVATE
+    $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_features(${target} PUBLIC cxx_std_20)  # the public headers are C++20
   target_compile_definitions(${target} PUBLIC SIXDOF_VERSION="${PROJECT_VERSION}")
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen Ceres::ceres
-    PRIVATE tomlplusplus::tomlplusplus NLopt::nlopt PkgConfig::IPOPT
+    PRIVATE NLopt::nlopt PkgConfig::IPOPT
     # header-only, in .cc files only (core/json_writer.cc): nothing for a user to link or find
     $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
   if(SIXDOF_WITH_MPI)
@@ -79,7 +87,7 @@ add_library(sixdof::sixdof ALIAS sixdof)
 sixdof_library_settings(sixdof)
 
 # The sixdof command: the library's objects without the back ends, linked against none of their
-# libraries, so that `sixdof --version` or `sixdof run` loads only toml++ and the C++ runtime
+# libraries, so that `sixdof --version` or `sixdof run` loads only the C++ runtime
 # (issue #16). `fit`, `optimize` and an MPI-launched `montecarlo` load sixdof_backends.so, the
 # back ends and their libraries, on first use (cli/lazy_backends.cc), from
 # <bin>/SIXDOF_BACKENDS_PATH: <prefix>/<libdir>/sixdof/ when installed, build/lib/sixdof/ here.
@@ -97,12 +105,14 @@ list(REMOVE_ITEM SIXDOF_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/backend_modu
 add_executable(sixdof_cli ${SIXDOF_CLI_SOURCES} $<TARGET_OBJECTS:sixdof_core>)
 set_target_properties(sixdof_cli PROPERTIES OUTPUT_NAME sixdof
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_include_directories(sixdof_cli SYSTEM PRIVATE
+  $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_include_directories(sixdof_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(sixdof_cli PRIVATE SIXDOF_VERSION="${PROJECT_VERSION}"
   SIXDOF_BACKENDS_PATH="${SIXDOF_BACKENDS_PATH}" $<$<BOOL:${SIXDOF_WITH_MPI}>:SIXDOF_WITH_MPI=1>)
 target_compile_options(sixdof_cli PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(sixdof_cli PRIVATE Eigen3::Eigen tomlplusplus::tomlplusplus CLI11::CLI11
+target_link_libraries(sixdof_cli PRIVATE Eigen3::Eigen CLI11::CLI11
   nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 add_library(sixdof_backends MODULE ${SIXDOF_BACKEND_SOURCES}
@@ -123,7 +133,7 @@ set_property(TARGET sixdof_cli APPEND PROPERTY LINK_DEPENDS ${SIXDOF_BACKEND_EXP
 
 # Installation and the CMake package: find_package(sixdof 0.2) + sixdof::sixdof (and the CLI
 # as sixdof::cli). The config (cmake/sixdofConfig.cmake.in) finds Eigen and Ceres (public) and,
-# for the static library, its private link dependencies toml++, NLopt and Ipopt (pkg-config).
+# for the static library, its private link dependencies NLopt and Ipopt (pkg-config).
 include(CMakePackageConfigHelpers)
 set(SIXDOF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sixdof)
 set_target_properties(sixdof PROPERTIES VERSION ${PROJECT_VERSION}
