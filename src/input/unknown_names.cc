@@ -83,6 +83,10 @@ std::string UnknownSetPathExpectation(const Schema& schema, std::string_view pat
     const std::string full = Join(parent, name);
     if (const SchemaTable* table = schema.FindTable(full);
         table != nullptr && table->schema != nullptr && !rest.empty()) {
+      if (table->schema->FindKey(rest) != nullptr) {  // a known key that --set cannot reach
+        return "a key --set reaches: " + std::string(rest) + " is a key of the [" + full +
+               "] table, which is read as a whole from the problem file (edit it there)";
+      }
       const auto last = rest.rfind('.');
       const std::string inner_parent =
           last == std::string_view::npos ? "" : std::string(rest.substr(0, last));

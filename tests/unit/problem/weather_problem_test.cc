@@ -179,3 +179,23 @@ TEST_F(WeatherProblemTest, WindTableFromACsvFile) {
 
 }  // namespace
 }  // namespace sixdof
+
+namespace sixdof {
+namespace {
+
+// --set reaches the problem's scalars, not the keys of a table read as a whole: a key of
+// [atmosphere.sounding] is named as such (it used to be "unknown", with itself as suggestion).
+TEST_F(WeatherProblemTest, SetOnASoundingKeySaysItIsATableKey) {
+  const auto file = Write(kSounding);
+  const std::string known = FormatIssues(
+      IssuesOf([&] { LoadProblem(file, {"atmosphere.sounding.blend_depth_m=500"}); }));
+  EXPECT_TRUE(Contains(known, "--set atmosphere.sounding.blend_depth_m = 500: expected a key --set "
+                              "reaches: blend_depth_m is a key of the [atmosphere.sounding] table"))
+      << known;
+  const std::string typo = FormatIssues(
+      IssuesOf([&] { LoadProblem(file, {"atmosphere.sounding.blend_dept_m=500"}); }));
+  EXPECT_TRUE(Contains(typo, "did you mean atmosphere.sounding.blend_depth_m?")) << typo;
+}
+
+}  // namespace
+}  // namespace sixdof
