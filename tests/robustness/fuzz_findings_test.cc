@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "sixdof/core/error.h"
+#include "sixdof/input/document.h"
 #include "sixdof/optimization/load_optimization.h"
 
 namespace sixdof::testing {
@@ -26,6 +28,25 @@ TEST(FuzzFindings, AProblemReferenceOfTheWrongTypeIsAnInputError) {
               std::string::npos)
         << message;
     EXPECT_EQ(message.find("directory"), std::string::npos) << message;  // the folder is not read
+  }
+}
+
+TEST(FuzzFindings, ANonWhitespaceCodePointWhereTomlAllowsWhitespaceIsASyntaxIssue) {
+  // problem_fuzz crash-9a90e4d8, montecarlo_fuzz crash-d34ab0a8, optimization_fuzz
+  // crash-137ad5f0 (UBSan, "execution reached an unreachable program point" in toml++ 3.3's
+  // is_non_ascii_horizontal_whitespace for U+0160, U+03A2, U+0388; src/input/toml_document.cc):
+  // a code point of each affected range (U+00A1..U+0499, U+2C5E..U+3057, U+FB26..U+FEFE) where
+  // whitespace may come is the syntax issue of its line, as is the non-ASCII whitespace that
+  // TOML does not allow either (U+3000, U+00A0; whitespace is tab and space).
+  const std::pair<const char*, int> cases[] = {
+      {"\xC5\xA0", 1},           {"x = 1\n\xCE\xA2\n", 2},       {"x = 1 \xC2\xB0\n", 1},
+      {"x = 1\xE2\xBC\x80\n", 1}, {"x = 1\xEF\xAC\xB0\n", 1},  {"x = 1\xE3\x80\x80\n", 1},
+      {"x = 1\xC2\xA0\n", 1}};
+  for (const auto& [text, line] : cases) {
+    const InputDocument document = ParseInputDocument(text, "p.toml");
+    ASSERT_TRUE(document.syntax_issue) << text;
+    EXPECT_EQ(document.syntax_issue->file, "p.toml");
+    EXPECT_EQ(document.syntax_issue->line, line) << text;
   }
 }
 
