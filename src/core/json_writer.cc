@@ -28,10 +28,9 @@ struct JsonWriter::Tree {
       parent.push_back(std::move(value));
       return &parent.back();
     }
-    const std::string name(key);
-    if (parent.contains(name)) throw std::logic_error("JsonWriter: member '" + name + "' written twice");
-    parent[name] = std::move(value);
-    return &parent[name];
+    const auto [member, added] = parent.emplace(std::string(key), std::move(value));
+    if (!added) throw std::logic_error("JsonWriter: member '" + std::string(key) + "' written twice");
+    return &member.value();
   }
 
   void Close(bool array) {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <system_error>
 #include <istream>
-#include <sstream>
+#include <string>
 #include <utility>
 
 #include "sixdof/core/error.h"
@@ -73,14 +73,20 @@ std::vector<std::size_t> ReadHeader(const std::vector<std::string_view>& lines,
 
 }  // namespace
 
-bool ReadCsvRecord(std::istream& in, std::vector<std::string>* cells, int* line) {
-  std::streambuf* buf = in.rdbuf();
+namespace {
+
+constexpr int kEnd = std::char_traits<char>::eof();
+
+/// The record rule of ReadCsvRecord over a character source: next() takes the next character
+/// (kEnd at the end), peek() shows it without taking it.
+template <typename Next, typename Peek>
+bool ParseCsvRecord(Next next, Peek peek, std::vector<std::string>* cells, int* line) {
   cells->assign(1, "");
   bool quoted = false, any = false;
-  for (int c; (c = buf->sbumpc()) != std::char_traits<char>::eof();) {
+  for (int c; (c = next()) != kEnd;) {
     any = true;
     if (c == '\n' && line != nullptr) ++*line;
-    if (quoted && c == '"' && buf->sgetc() == '"') cells->back() += static_cast<char>(buf->sbumpc());
+    if (quoted && c == '"' && peek() == '"') cells->back() += static_cast<char>(next());
     else if (c == '"') quoted = !quoted;
     else if (!quoted && c == ',') cells->emplace_back();
     else if (!quoted && c == '\n') break;
@@ -90,10 +96,23 @@ bool ReadCsvRecord(std::istream& in, std::vector<std::string>* cells, int* line)
   return any;
 }
 
+}  // namespace
+
+bool ReadCsvRecord(std::istream& in, std::vector<std::string>* cells, int* line) {
+  std::streambuf* buf = in.rdbuf();
+  return ParseCsvRecord([buf] { return buf->sbumpc(); }, [buf] { return buf->sgetc(); }, cells, line);
+}
+
 std::vector<std::string> SplitCsvLine(std::string_view line) {
-  std::istringstream in{std::string(line)};
+  std::size_t i = 0;
+  const auto peek = [&] { return i < line.size() ? static_cast<unsigned char>(line[i]) : kEnd; };
+  const auto next = [&] {
+    const int c = peek();
+    if (c != kEnd) ++i;
+    return c;
+  };
   std::vector<std::string> cells;
-  ReadCsvRecord(in, &cells);
+  ParseCsvRecord(next, peek, &cells, nullptr);
   return cells;
 }
 

@@ -45,9 +45,9 @@ class Driver {
 
   /// The initial point: false when it is not finite (the run has ended).
   bool Start();
-  /// Whether the wall-time guard is exceeded, and the progress report when one is due (the
-  /// clock is read every 256 passes).
-  bool OverTime() {
+  /// Reads the clock every 256 passes: makes the progress report when one is due, and returns
+  /// whether the wall-time guard is exceeded.
+  bool ReadClock() {
     const IntegratorOptions& o = s_.integrator;
     if ((o.max_wall_time_s <= 0.0 && !o.progress) || (++passes_ & 255u) != 0) return false;
     const auto now = std::chrono::steady_clock::now();
@@ -128,7 +128,7 @@ SimulationResult<T> Driver<T, StepperT, Termination>::Run() {
            stepper_.t(), stepper_.y(), stepper_.h());
       return std::move(result_);
     }
-    if (OverTime()) {
+    if (ReadClock()) {
       Fail(SimulationStatus::kTimeLimit,
            "the run took more than integrator wall-time limit " +
                FormatDouble(s_.integrator.max_wall_time_s) + " s (--max-run-time) at t = " +
