@@ -18,6 +18,8 @@ find_package(tomlplusplus 3.3 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 # JSON read back from result folders by the CLI (plot, export); header-only, the CLI only.
 find_package(nlohmann_json 3.11 REQUIRED)
+# Shortest number text (core/format_number.cc: Dragonbox); header-only, in that file only.
+find_package(fmt 9.1 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

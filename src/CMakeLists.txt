@@ -67,8 +67,9 @@ function(sixdof_library_settings target)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen Ceres::ceres
     PRIVATE NLopt::nlopt PkgConfig::IPOPT
-    # header-only, in .cc files only (core/json_writer.cc): nothing for a user to link or find
-    $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+    # header-only, in .cc files only (core/json_writer.cc, core/format_number.cc): nothing for
+    # a user to link or find
+    $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:fmt::fmt-header-only>)
   if(SIXDOF_WITH_MPI)
     target_link_libraries(${target} PRIVATE MPI::MPI_CXX)
     target_compile_definitions(${target} PRIVATE SIXDOF_WITH_MPI=1)

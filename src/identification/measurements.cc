@@ -191,13 +191,13 @@ void ReadRow(int line, std::string_view row_text, const HeaderLayout& h, Measure
   }
   const std::string_view time_cell = cells[static_cast<std::size_t>(h.time_column)];
   const auto time = ParseNumber(time_cell);
-  const std::string time_key = ColumnKey("time_s", static_cast<std::size_t>(h.time_column) + 1);
+  const auto time_key = [&] { return ColumnKey("time_s", static_cast<std::size_t>(h.time_column) + 1); };
   if (!time) {
-    issues->Add(line, time_key, std::string(time_cell), "a finite number of seconds (time is never missing)");
+    issues->Add(line, time_key(), std::string(time_cell), "a finite number of seconds (time is never missing)");
     return;
   }
   if (!m->time_s.empty() && !(*time > m->time_s.back())) {
-    issues->Add(line, time_key, std::string(time_cell),
+    issues->Add(line, time_key(), std::string(time_cell),
                 "strictly increasing times: greater than " + FormatNumber(m->time_s.back()) +
                     " on line " + std::to_string(m->lines.back()));
     return;

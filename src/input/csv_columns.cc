@@ -104,6 +104,20 @@ bool ReadCsvRecord(std::istream& in, std::vector<std::string>* cells, int* line)
 }
 
 std::vector<std::string> SplitCsvLine(std::string_view line) {
+  std::vector<std::string> cells;
+  // Without quotes or line-break characters the rule reduces to the trimmed pieces between
+  // commas: one copy per cell instead of one append per character (a third of the
+  // instructions for a measurement file's rows). A loop, not find_first_of, which calls
+  // memchr on the three characters for every character of the line.
+  if (std::none_of(line.begin(), line.end(), [](char c) { return c == '"' || c == '\r' || c == '\n'; })) {
+    cells.reserve(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1);
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      cells.push_back(Trim(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+      if (comma == std::string_view::npos) return cells;
+      start = comma + 1;
+    }
+  }
   std::size_t i = 0;
   const auto peek = [&] { return i < line.size() ? static_cast<unsigned char>(line[i]) : kEnd; };
   const auto next = [&] {
@@ -111,14 +125,13 @@ std::vector<std::string> SplitCsvLine(std::string_view line) {
     if (c != kEnd) ++i;
     return c;
   };
-  std::vector<std::string> cells;
   ParseCsvRecord(next, peek, &cells, nullptr);
   return cells;
 }
 
 bool IsCsvSkippedLine(std::string_view line) {
-  const std::string t = Trim(line);
-  return t.empty() || t[0] == '#';
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  return first == std::string_view::npos || line[first] == '#';
 }
 
 std::size_t FindCsvHeader(const std::vector<std::string_view>& lines) {

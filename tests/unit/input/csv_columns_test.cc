@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include <sstream>
-
 #include <cmath>
+#include <random>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +40,26 @@ TEST(SplitCsvLineTest, Quotes) {
   EXPECT_EQ(SplitCsvLine(" \"mach\" , \"cx\" "), (Cells{"mach", "cx"}));
   EXPECT_EQ(SplitCsvLine("\"\",x"), (Cells{"", "x"}));
   EXPECT_EQ(SplitCsvLine("\"open,to the end"), (Cells{"open,to the end"}));
+}
+
+TEST(SplitCsvLineTest, TheQuoteFreeShortcutFollowsTheRecordRule) {
+  // A line without quotes or line-break characters is split by a shortcut; every line, with
+  // or without them, must split as ReadCsvRecord reads the same characters.
+  std::mt19937 random(14);
+  const std::string alphabet = "ab1.,, \t\"\r#+-";
+  std::uniform_int_distribution<std::size_t> length(0, 24), pick(0, alphabet.size() - 1);
+  int shortcut_lines = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::string line(length(random), ' ');
+    for (char& c : line) c = alphabet[pick(random)];
+    if (trial % 2 == 0) std::erase_if(line, [](char c) { return c == '"' || c == '\r'; });
+    if (line.find_first_of("\"\r") == std::string::npos) ++shortcut_lines;
+    std::istringstream in(line);
+    Cells expected;
+    ReadCsvRecord(in, &expected);
+    ASSERT_EQ(SplitCsvLine(line), expected) << "line '" << line << "'";
+  }
+  EXPECT_GT(shortcut_lines, 10000);
 }
 
 TEST(CsvLinesTest, SkippedLinesAndTheHeader) {
