@@ -124,18 +124,21 @@ std::vector<fs::path> OutputSet::Commit() {
   Lock();
   const std::vector<fs::path> previous =
       ownership_ == Ownership::kFolder ? PreviousFiles() : std::vector<fs::path>{};
-  std::vector<std::pair<fs::path, std::string>> files = files_;
+  // The files by reference (a copy of trajectory.csv's text cost a tenth of a short run's
+  // time in page faults), then the manifest.
+  std::vector<std::pair<fs::path, const std::string*>> files;
+  for (const auto& [relative, content] : files_) files.emplace_back(relative, &content);
+  std::string manifest = "# files of the sixdof result in this folder (replaced by the next)\n";
   if (ownership_ == Ownership::kFolder) {
-    std::string manifest = "# files of the sixdof result in this folder (replaced by the next)\n";
     for (const auto& [relative, content] : files_) manifest += relative.generic_string() + "\n";
-    files.emplace_back(kOutputManifest, std::move(manifest));
+    files.emplace_back(kOutputManifest, &manifest);
   }
   std::vector<fs::path> targets, temporaries;
   try {
     for (const auto& [relative, content] : files) {
       const fs::path target = dir_ / relative;
       if (!target.parent_path().empty()) fs::create_directories(target.parent_path());
-      temporaries.push_back(WriteTemporary(target, content));
+      temporaries.push_back(WriteTemporary(target, *content));
       targets.push_back(target);
     }
   } catch (...) {
