@@ -59,17 +59,19 @@ function(sixdof_library_settings target)
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # header-only, in .cc files only (input/toml_document.cc, core/json_writer.cc,
+  # core/format_number.cc): their headers, and nothing for a user to link or find (not even an
+  # empty entry in the exported link interface)
   target_include_directories(${target} SYSTEM PRIVATE
-    $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+    $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>
+    $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>
+    $<TARGET_PROPERTY:fmt::fmt-header-only,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_features(${target} PUBLIC cxx_std_20)  # the public headers are C++20
   target_compile_definitions(${target} PUBLIC SIXDOF_VERSION="${PROJECT_VERSION}")
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen Ceres::ceres
-    PRIVATE NLopt::nlopt PkgConfig::IPOPT
-    # header-only, in .cc files only (core/json_writer.cc, core/format_number.cc): nothing for
-    # a user to link or find
-    $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:fmt::fmt-header-only>)
+    PRIVATE NLopt::nlopt PkgConfig::IPOPT)
   if(SIXDOF_WITH_MPI)
     target_link_libraries(${target} PRIVATE MPI::MPI_CXX)
     target_compile_definitions(${target} PRIVATE SIXDOF_WITH_MPI=1)

@@ -33,7 +33,7 @@ std::vector<TerminalEvent> MakeTerminalEvents(const TerminationOptions& terminat
 template <typename T>
 T EvaluateEvent(const EventFunction& event, const Model<T>& model, double t,
                 const StateVector<T>& y) {
-  T quantity;
+  T quantity = T(0.0);  // (every quantity is a case below; GCC 12 cannot see it)
   switch (event.quantity) {
     case EventQuantity::kAltitude: {
       const Vec3<T> p_E = model.earth.CalcR_IE(T(t)).transpose() * PositionI(y);
