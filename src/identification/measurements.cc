@@ -40,6 +40,8 @@ class IssueList {
     ++count_;
   }
   bool empty() const { return count_ == 0; }
+  /// No further issue is shown (only counted): a message need not be composed.
+  bool full() const { return issues_.size() >= kMaxIssues; }
   void ThrowIfAny() {
     if (count_ == 0) return;
     if (count_ > issues_.size()) {
@@ -164,7 +166,8 @@ HeaderLayout ReadHeader(int header_line, std::string_view header_text, Measureme
     } else if (!name.ends_with(kSigmaSuffix) || !IsObservableColumn(name.substr(0, name.size() - kSigmaSuffix.size()))) {
       std::string expected = "time_s, a trajectory.csv column other than time_s and step_s, or "
                              "<column>_sigma";
-      if (const auto near = NearestName(name, observables)) {
+      if (issues->full()) {  // (a fuzzed header of a thousand unknown names: no suggestions)
+      } else if (const auto near = NearestName(name, observables)) {
         expected += "; did you mean " + std::string(*near) + "?";
       }
       issues->Add(header_line, ColumnKey(name, j + 1), std::string(name), expected);

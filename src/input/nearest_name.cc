@@ -31,17 +31,24 @@ std::size_t EditDistance(std::string_view a, std::string_view b) {
 
 std::optional<std::string_view> NearestName(std::string_view name,
                                             const std::vector<std::string_view>& candidates) {
+  // A candidate whose length differs from the name's by more than the distance accepted
+  // below cannot be the answer (the distance is at least that difference): skipped, so that
+  // a long unknown name (a fuzzed header cell of 8 kB) costs no distance matrix.
+  const std::size_t accepted = 1 + name.size() / 5;
   std::optional<std::string_view> best;
   std::size_t best_distance = SIZE_MAX;
   for (std::string_view candidate : candidates) {
+    const std::size_t length_difference = name.size() > candidate.size()
+                                              ? name.size() - candidate.size()
+                                              : candidate.size() - name.size();
+    if (length_difference > accepted) continue;
     const std::size_t distance = EditDistance(name, candidate);
     if (distance < best_distance) {
       best = candidate;
       best_distance = distance;
     }
   }
-  if (!best) return std::nullopt;
-  if (best_distance <= 1 + name.size() / 5) return best;
+  if (best && best_distance <= accepted) return best;
   // A truncated or extended name ("mass" for "mass_kg"): the first such candidate.
   for (std::string_view candidate : candidates) {
     const std::string_view shorter = name.size() < candidate.size() ? name : candidate;
