@@ -2,16 +2,29 @@
 
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 namespace sixdof {
 namespace {
 
+/// Text longer than this is shown by its first kShownBytes and its length.
+constexpr std::size_t kLongText = 240;
+constexpr std::size_t kShownBytes = 160;
+
 /// User text made safe for a one-line message: control characters (a NUL would cut the
 /// message short, a line break would split it) as escapes (\n, \r, \u0000); tabs and UTF-8
-/// text stay.
+/// text stay. A long text (a fuzzed 8 kB header cell) is cut at a character boundary after
+/// kShownBytes, its length said.
 std::string Printable(const std::string& text) {
+  std::string_view shown = text;
+  if (text.size() > kLongText) {
+    std::size_t cut = kShownBytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
+    shown = shown.substr(0, cut);
+  }
   std::string out;
-  for (const char c : text) {
+  for (const char c : shown) {
     const auto byte = static_cast<unsigned char>(c);
     if (c == '\n') {
       out += "\\n";
@@ -25,6 +38,7 @@ std::string Printable(const std::string& text) {
       out += c;
     }
   }
+  if (shown.size() < text.size()) out += "... (" + std::to_string(text.size()) + " bytes)";
   return out;
 }
 

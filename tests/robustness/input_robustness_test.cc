@@ -11,6 +11,7 @@
 
 #include "sixdof/core/error.h"
 #include "sixdof/identification/fit_spec.h"
+#include "sixdof/identification/measurements.h"
 #include "sixdof/optimization/load_optimization.h"
 #include "sixdof/problem/load_problem.h"
 #include "support/reference.h"
@@ -99,6 +100,32 @@ TEST(InputRobustness, AByteOrderMarkIsSkipped) {
   const CommandResult run =
       RunSixdof("run " + (dir / "bom.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST(InputRobustness, ALongValueIsShortenedInTheMessage) {
+  // An 8000-byte unknown header cell (a fuzzed measurement file) was echoed whole, twice.
+  const std::string cell(8000, 'x');
+  std::string message;
+  try {
+    ParseMeasurements("time_s,altitude_m," + cell + "\n0,1,2\n", "m.csv");
+  } catch (const InputError& error) {
+    message = error.what();
+  }
+  // The key path ("column 3 (xx...x)") and the value, each cut after 160 bytes.
+  EXPECT_NE(message.find("m.csv:1: column 3 (" + cell.substr(0, 150) + "... (8011 bytes) = " +
+                         cell.substr(0, 160) + "... (8000 bytes): expected"),
+            std::string::npos)
+      << message.substr(0, 600);
+  EXPECT_LT(message.size(), 800u) << message.substr(0, 600);
+  // Cut at a character boundary: 159 ASCII bytes then a two-byte degree sign.
+  const std::string utf8 = std::string(159, 'a') + "\u00b0" + std::string(300, 'b');
+  std::string cut;
+  try {
+    ParseMeasurements("time_s,altitude_m," + utf8 + "\n0,1,2\n", "m.csv");
+  } catch (const InputError& error) {
+    cut = error.what();
+  }
+  EXPECT_NE(cut.find(std::string(159, 'a') + "... (461 bytes)"), std::string::npos) << cut;
 }
 
 TEST(InputRobustness, ANulByteDoesNotCutTheMessageShort) {
