@@ -166,9 +166,10 @@ HeaderLayout ReadHeader(int header_line, std::string_view header_text, Measureme
     } else if (!name.ends_with(kSigmaSuffix) || !IsObservableColumn(name.substr(0, name.size() - kSigmaSuffix.size()))) {
       std::string expected = "time_s, a trajectory.csv column other than time_s and step_s, or "
                              "<column>_sigma";
-      if (issues->full()) {  // (a fuzzed header of a thousand unknown names: no suggestions)
-      } else if (const auto near = NearestName(name, observables)) {
-        expected += "; did you mean " + std::string(*near) + "?";
+      if (!issues->full()) {  // beyond the shown issues, no suggestion to compute
+        if (const auto near = NearestName(name, observables)) {
+          expected += "; did you mean " + std::string(*near) + "?";
+        }
       }
       issues->Add(header_line, ColumnKey(name, j + 1), std::string(name), expected);
     }

@@ -71,10 +71,6 @@ std::vector<std::size_t> ReadHeader(const std::vector<std::string_view>& lines,
   return column;
 }
 
-}  // namespace
-
-namespace {
-
 constexpr int kEnd = std::char_traits<char>::eof();
 
 /// The record rule of ReadCsvRecord over a character source: next() takes the next character

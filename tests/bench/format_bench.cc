@@ -25,32 +25,28 @@ std::vector<double> TrajectoryLikeNumbers() {
   return numbers;
 }
 
-void BM_FormatNumber(benchmark::State& state) {
+/// Appends every number of the set to one text per iteration with `append(x, &text)`.
+template <typename Append>
+void FormatAll(benchmark::State& state, Append append) {
   const std::vector<double> numbers = TrajectoryLikeNumbers();
   std::string text;
   text.reserve(numbers.size() * 25);
   for (auto _ : state) {
     text.clear();
-    for (double x : numbers) AppendNumber(x, &text);
+    for (double x : numbers) append(x, &text);
     benchmark::DoNotOptimize(text.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * numbers.size()));
 }
+
+void BM_FormatNumber(benchmark::State& state) { FormatAll(state, AppendNumber); }
 BENCHMARK(BM_FormatNumber)->Name("format/number");
 
 void BM_ToChars(benchmark::State& state) {
-  const std::vector<double> numbers = TrajectoryLikeNumbers();
-  std::string text;
-  text.reserve(numbers.size() * 25);
-  for (auto _ : state) {
-    text.clear();
-    for (double x : numbers) {
-      char buffer[64];
-      text.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
-    }
-    benchmark::DoNotOptimize(text.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * numbers.size()));
+  FormatAll(state, [](double x, std::string* text) {
+    char buffer[64];
+    text->append(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+  });
 }
 BENCHMARK(BM_ToChars)->Name("format/std_to_chars");
 
