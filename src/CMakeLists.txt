@@ -68,7 +68,8 @@ function(sixdof_library_settings target)
     $<TARGET_PROPERTY:fmt::fmt-header-only,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_features(${target} PUBLIC cxx_std_20)  # the public headers are C++20
   target_compile_definitions(${target} PUBLIC SIXDOF_VERSION="${PROJECT_VERSION}")
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # -fno-math-errno: sqrt and friends inline, without the errno branch (no value changes)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
   target_link_libraries(${target}
     PUBLIC Eigen3::Eigen Ceres::ceres
     PRIVATE NLopt::nlopt PkgConfig::IPOPT)
@@ -114,7 +115,7 @@ target_include_directories(sixdof_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(sixdof_cli PRIVATE SIXDOF_VERSION="${PROJECT_VERSION}"
   SIXDOF_BACKENDS_PATH="${SIXDOF_BACKENDS_PATH}" $<$<BOOL:${SIXDOF_WITH_MPI}>:SIXDOF_WITH_MPI=1>)
-target_compile_options(sixdof_cli PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(sixdof_cli PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 target_link_libraries(sixdof_cli PRIVATE Eigen3::Eigen CLI11::CLI11
   nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 

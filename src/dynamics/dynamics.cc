@@ -30,16 +30,15 @@ StateVector<T> CalcTimeDerivatives(const Model<T>& model, const T& t, const Stat
   const T k = T(model.k());
   // Angular velocity of the integration frame: (k p, q, r).
   const Vec3<T> w_frame(k * w.x(), w.y(), w.z());
-  const Mat3<T> omega = Skew(w_frame);
 
   StateVector<T> ydot;
   ydot.template segment<3>(state_index::kPosition) = VelocityI(y);
   ydot.template segment<3>(state_index::kVelocity) =
       fc.R_IB * loads.force_B / model.mass.mass_kg + model.earth.CalcGravity(p_I);
   const Vec3<T> h = inertia.cwiseProduct(w);
-  const Vec3<T> wdot = (loads.moment_B - omega * h).cwiseQuotient(inertia);
+  const Vec3<T> wdot = (loads.moment_B - w_frame.cross(h)).cwiseQuotient(inertia);
   ydot.template segment<3>(state_index::kRates) = wdot;
-  SetAttitudeR_IB<T>(fc.R_IB * omega, &ydot);
+  SetAttitudeR_IB<T>(TimesSkew(fc.R_IB, w_frame), &ydot);
   ydot(state_index::kRollNonrolling) = (T(1.0) - k) * w.x();
 
   if (condition != nullptr) *condition = fc;

@@ -1,6 +1,7 @@
 #include "sixdof/dynamics/flight_condition.h"
 
 #include <cmath>
+#include <type_traits>
 
 #include "sixdof/core/scalar.h"
 #include "sixdof/core/units.h"
@@ -43,19 +44,39 @@ FlightCondition<T> CalcFlightCondition(const Model<T>& model, const T& t, const 
   const Vec3<T> p_I = PositionI(y);
   const Vec3<T> v_I = VelocityI(y);
   fc.R_IB = AttitudeR_IB(y);
-  fc.R_IE = model.earth.CalcR_IE(t);
-  fc.p_E = fc.R_IE.transpose() * p_I;
-  const auto vertical = model.earth.CalcLocalVertical(fc.p_E, full);
+  if constexpr (std::is_same_v<T, double>) {
+    fc.R_IE = model.earth.CalcR_IE(t);
+    fc.p_E = fc.R_IE.transpose() * p_I;
+  } else if (t.v.isZero(0.0)) {
+    // The right-hand side's time has no derivatives: R_IE in double, a third of the work of
+    // the Jet product (the same values).
+    const Mat3<double> R_IE = model.earth.CalcR_IE(Value(t));
+    fc.R_IE = R_IE.template cast<T>();
+    fc.p_E = R_IE.transpose() * p_I;
+  } else {
+    fc.R_IE = model.earth.CalcR_IE(t);
+    fc.p_E = fc.R_IE.transpose() * p_I;
+  }
+  // The equations of motion use the local axes only to turn the wind (eq 16).
+  const bool axes = full || !model.wind.empty();
+  using Detail = EarthModel::VerticalDetail;
+  const auto vertical = model.earth.CalcLocalVertical(
+      fc.p_E, full ? Detail::kAll : (axes ? Detail::kAxes : Detail::kHeight));
   fc.geodetic = vertical.position;
   fc.R_EN = vertical.R_EN;
 
-  const Vec3<T> omega_I = model.earth.RotationVector().template cast<T>();
-  const Vec3<T> v_earth_I = v_I - omega_I.cross(p_I);  // eq 13
-  const Mat3<T> R_IN = fc.R_IE * fc.R_EN;
-  fc.v_earth_N = R_IN.transpose() * v_earth_I;
+  // omega_E about the polar axis: omega_I x p_I = w_z (-p_y, p_x, 0)  (eq 13)
+  const double w_z = model.earth.rotation_rate_radps;
+  const Vec3<T> v_earth_I(v_I.x() + w_z * p_I.y(), v_I.y() - w_z * p_I.x(), v_I.z());
   fc.wind_N = model.wind.CalcVelocityNed(fc.geodetic.altitude_m);
-  // eq 16; without wind the air-relative velocity does not wait for the geodetic conversion
-  const Vec3<T> v_rel_I = model.wind.empty() ? v_earth_I : Vec3<T>(v_earth_I - R_IN * fc.wind_N);
+  Vec3<T> v_rel_I = v_earth_I;  // eq 16
+  if (axes) {
+    const Mat3<T> R_IN = fc.R_IE * fc.R_EN;
+    fc.v_earth_N = R_IN.transpose() * v_earth_I;
+    if (!model.wind.empty()) v_rel_I -= R_IN * fc.wind_N;
+  } else {
+    fc.v_earth_N = Vec3<T>::Zero();
+  }
   fc.air = model.atmosphere.Calc(fc.geodetic.altitude_m);
 
   AeroInput<T>& a = fc.aero;
@@ -71,7 +92,7 @@ FlightCondition<T> CalcFlightCondition(const Model<T>& model, const T& t, const 
   }
   a.roll_nonrolling_rad = y(state_index::kRollNonrolling);
   a.w_B = RatesB(y);
-  a.w_air_B = a.w_B - fc.R_IB.transpose() * omega_I;
+  a.w_air_B = a.w_B - w_z * fc.R_IB.row(2).transpose();  // R_IB^T omega_I
   return fc;
 }
 

@@ -33,7 +33,7 @@ struct LoadsAtCg {
   PropulsionState<T> mass;
   Vec3<T> force_B;     ///< aerodynamics and thrust
   Vec3<T> net_moment;  ///< M - [Omega] I w - dI/dt w - D w
-  Mat3<T> omega;       ///< skew(k p, q, r)
+  Vec3<T> w_frame;     ///< the integration frame's rate (k p, q, r)
 };
 
 template <typename T>
@@ -51,9 +51,9 @@ LoadsAtCg<T> AssembleLoads(const Model<T>& model, const T& t, const StateVector<
   }
   const Vec3<T> w = RatesB(y);
   const T k = T(model.k());
-  out.omega = Skew(Vec3<T>(k * w.x(), w.y(), w.z()));
+  out.w_frame = Vec3<T>(k * w.x(), w.y(), w.z());
   const Vec3<T>& inertia = ms.inertia_kgm2;
-  out.net_moment = moment_B - out.omega * inertia.cwiseProduct(w) -
+  out.net_moment = moment_B - out.w_frame.cross(inertia.cwiseProduct(w)) -
                    (ms.inertia_rate_kgm2ps + ms.jet_damping_kgm2ps).cwiseProduct(w);
   return out;
 }
@@ -79,7 +79,7 @@ StateVector<T> CalcPoweredDerivatives(const Model<T>& model, const T& t, const S
     ydot.template segment<3>(state_index::kVelocity) = a.acceleration_I;
     ydot.template segment<3>(state_index::kRates) = a.angular_acceleration_B;
   }
-  SetAttitudeR_IB<T>(fc.R_IB * l.omega, &ydot);
+  SetAttitudeR_IB<T>(TimesSkew(fc.R_IB, l.w_frame), &ydot);
   ydot(state_index::kRollNonrolling) = (T(1.0) - T(model.k())) * y(state_index::kRates);
   return ydot;
 }

@@ -53,56 +53,93 @@ Mat3<T> NedToEarthFixed(const T& sl, const T& cl, const T& so, const T& co) {
   return r;
 }
 
-}  // namespace
-
+/// R_EN and, with `angles`, latitude and longitude, from the unit latitude pair (sl, cl) and the
+/// distance rho from the polar axis.
 template <typename T>
-typename EarthModel::template LocalVertical<T> EarthModel::CalcLocalVertical(const Vec3<T>& p_E, bool angles) const {
+void SetAxes(const Vec3<T>& p_E, const T& rho, const T& sl, const T& cl, bool angles,
+             typename EarthModel::template LocalVertical<T>* out) {
   using std::atan2;
-  using std::sqrt;
-  const T rho = SafeHypot(p_E.x(), p_E.y());
   const bool on_axis = Value(rho) == 0.0;
   const T co = on_axis ? T(1.0) : p_E.x() / rho;
   const T so = on_axis ? T(0.0) : p_E.y() / rho;
-  const T longitude = (on_axis || !angles) ? T(0.0) * p_E.x() : atan2(p_E.y(), p_E.x());
+  out->R_EN = NedToEarthFixed(sl, cl, so, co);
+  if (!angles) return;
+  out->position.latitude_rad = atan2(sl, cl);
+  if (!on_axis) out->position.longitude_rad = atan2(p_E.y(), p_E.x());
+}
+
+/// The geodetic latitude pair and height on the ellipsoid (a, e2 = f (2 - f)): Bowring (1976)
+/// on the parametric latitude beta, tan(beta) = (1 - f) tan(latitude), with lengths in units of
+/// a (u = rho / a, w = z / a): the latitude pair is (u - e2 cos^3 beta, w + e'^2 (b/a) sin^3 beta),
+/// e'^2 b / a = e2 / (1 - f). No pair is normalized inside the iteration, because only a pair's
+/// direction is used next: with beta's pair (c, s) of length r, that pair times r^3 is
+/// (u r^3 - e2 c^3, w r^3 + e'^2 (b/a) s^3), one square root a pass and no division. Every
+/// cosine-side number carries the factor u (c = u c_u, the latitude pair's lat_c = u d), so only
+/// u^2 enters: rho's own square root is off the height's path (only R_EN needs it).
+template <typename T>
+struct EllipsoidPoint {
+  T d, lat_s;   ///< the latitude pair is (u d, lat_s)
+  T inv;        ///< 1 / its length: cos(latitude) = u d inv, sin(latitude) = lat_s inv
+  T altitude_m;
+};
+
+template <typename T>
+EllipsoidPoint<T> CalcEllipsoidPoint(const Vec3<T>& p_E, double a, double flattening,
+                                     int passes) {
+  using std::sqrt;
+  const double e2 = flattening * (2.0 - flattening);
+  const double one_f = 1.0 - flattening;
+  const T u2 = (p_E.x() * p_E.x() + p_E.y() * p_E.y()) * T(1.0 / (a * a));
+  const T w = p_E.z() * T(1.0 / a);
+  EllipsoidPoint<T> out;
+  T c_u = T(one_f), s = w;
+  for (int i = 0; i < passes; ++i) {
+    const T r2 = u2 * c_u * c_u + s * s;
+    const T r3 = r2 * sqrt(r2);
+    out.d = r3 - T(e2) * u2 * (c_u * c_u * c_u);
+    out.lat_s = w * r3 + T(e2 / one_f) * (s * s * s);
+    c_u = out.d;
+    s = T(one_f) * out.lat_s;
+  }
+  // With the unit pair (cos, sin) = (u d, lat_s) / sqrt(q), q = u^2 d^2 + lat_s^2, the height
+  // valid at all latitudes h = rho cos + z sin - a^2 / N = rho cos + z sin - a sqrt(1 - e2 sin^2)
+  //   = (a u^2 d + z lat_s - a sqrt(q - e2 lat_s^2)) / sqrt(q)   (rho u = a u^2):
+  // two independent square roots and one division.
+  const T q = u2 * out.d * out.d + out.lat_s * out.lat_s;
+  out.inv = T(1.0) / sqrt(q);
+  out.altitude_m =
+      (T(a) * u2 * out.d + p_E.z() * out.lat_s - T(a) * sqrt(q - T(e2) * out.lat_s * out.lat_s)) *
+      out.inv;
+  return out;
+}
+
+}  // namespace
+
+template <typename T>
+typename EarthModel::template LocalVertical<T> EarthModel::CalcLocalVertical(
+    const Vec3<T>& p_E, VerticalDetail detail) const {
+  using std::sqrt;
+  const bool axes = detail != VerticalDetail::kHeight;
+  const bool angles = detail == VerticalDetail::kAll;
   LocalVertical<T> out;
+  out.position.latitude_rad = out.position.longitude_rad = T(0.0) * p_E.z();
+  if (!axes) out.R_EN = Mat3<T>::Zero();
+  const double a = semi_major_axis_m;
   if (shape == EarthShape::kSphere || flattening == 0.0) {
     const T r = sqrt(p_E.squaredNorm());
-    const T cl = rho / r, sl = p_E.z() / r;
-    out.position = {angles ? atan2(p_E.z(), rho) : T(0.0) * rho, longitude, r - T(semi_major_axis_m)};
-    out.R_EN = NedToEarthFixed(sl, cl, so, co);
+    out.position.altitude_m = r - T(a);
+    if (axes) {
+      const T rho = SafeHypot(p_E.x(), p_E.y());
+      SetAxes(p_E, rho, T(p_E.z() / r), T(rho / r), angles, &out);
+    }
     return out;
   }
-  const double a = semi_major_axis_m;
-  const double b = SemiMinorAxis();
-  const double e2 = EccentricitySquared();
-  const double ep2 = (a * a - b * b) / (b * b);
-  // Bowring (1976) on the parametric latitude beta, tan(beta) = (1 - f) tan(latitude), with
-  // sines and cosines carried as pairs. Only the direction of a pair matters where it is used
-  // next, so the latitude pair is normalized once at the end and the beta pair (cubed in the
-  // formula) once per pass, each with one reciprocal square root.
-  T cb = T(1.0 - flattening) * rho, sb = p_E.z();
-  T inv = T(1.0) / sqrt(cb * cb + sb * sb);
-  cb *= inv;
-  sb *= inv;
-  T cl, sl;
-  for (int i = 0; i < 2; ++i) {
-    cl = rho - T(e2 * a) * cb * cb * cb;
-    sl = p_E.z() + T(ep2 * b) * sb * sb * sb;
-    if (i == 1) break;
-    cb = cl;
-    sb = T(1.0 - flattening) * sl;
-    inv = T(1.0) / sqrt(cb * cb + sb * sb);
-    cb *= inv;
-    sb *= inv;
-  }
-  inv = T(1.0) / sqrt(cl * cl + sl * sl);
-  cl *= inv;
-  sl *= inv;
-  const T n = T(a) / sqrt(T(1.0) - T(e2) * sl * sl);
-  // Height formula valid at all latitudes (no division by cos(latitude)).
-  const T altitude = rho * cl + (p_E.z() + T(e2) * n * sl) * sl - n;
-  out.position = {angles ? atan2(sl, cl) : T(0.0) * sl, longitude, altitude};
-  out.R_EN = NedToEarthFixed(sl, cl, so, co);
+  // One pass for the height alone: at round-off (VerticalDetail::kHeight).
+  const EllipsoidPoint<T> e = CalcEllipsoidPoint(p_E, a, flattening, axes ? 2 : 1);
+  out.position.altitude_m = e.altitude_m;
+  if (!axes) return out;
+  const T rho = SafeHypot(p_E.x(), p_E.y());
+  SetAxes(p_E, rho, T(e.lat_s * e.inv), T(rho * T(1.0 / a) * e.d * e.inv), angles, &out);
   return out;
 }
 
@@ -139,7 +176,7 @@ Mat3<T> EarthModel::CalcR_IE(const T& time_s) const {
 
 #define SIXDOF_INSTANTIATE_EARTH(T)                                                       \
   template Vec3<T> EarthModel::CalcGravity<T>(const Vec3<T>&) const;                      \
-  template EarthModel::LocalVertical<T> EarthModel::CalcLocalVertical<T>(const Vec3<T>&, bool) const; \
+  template EarthModel::LocalVertical<T> EarthModel::CalcLocalVertical<T>(const Vec3<T>&, EarthModel::VerticalDetail) const; \
   template Vec3<T> EarthModel::CalcEarthFixed<T>(const GeodeticPosition<T>&) const;       \
   template Mat3<T> EarthModel::CalcR_EN<T>(const T&, const T&);                           \
   template Mat3<T> EarthModel::CalcR_IE<T>(const T&) const;

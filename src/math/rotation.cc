@@ -44,6 +44,15 @@ Mat3<T> Skew(const Vec3<T>& w) {
 }
 
 template <typename T>
+Mat3<T> TimesSkew(const Mat3<T>& r, const Vec3<T>& w) {
+  Mat3<T> m;
+  m.col(0) = r.col(1) * w.z() - r.col(2) * w.y();
+  m.col(1) = r.col(2) * w.x() - r.col(0) * w.z();
+  m.col(2) = r.col(0) * w.y() - r.col(1) * w.x();
+  return m;
+}
+
+template <typename T>
 Mat3<T> DcmFromEuler321(const T& yaw, const T& pitch, const T& roll) {
   return (RotX(roll) * RotY(pitch) * RotZ(yaw)).transpose();
 }
@@ -84,6 +93,7 @@ Mat3<T> OrthogonalizeDcm(const Mat3<T>& R, int iterations) {
   template Mat3<T> RotY<T>(const T&);                                  \
   template Mat3<T> RotZ<T>(const T&);                                  \
   template Mat3<T> Skew<T>(const Vec3<T>&);                            \
+  template Mat3<T> TimesSkew<T>(const Mat3<T>&, const Vec3<T>&);       \
   template Mat3<T> DcmFromEuler321<T>(const T&, const T&, const T&);   \
   template Vec3<T> Euler321FromDcm<T>(const Mat3<T>&);                 \
   template Mat3<T> OrthogonalizeDcm<T>(const Mat3<T>&, int);

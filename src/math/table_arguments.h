@@ -10,8 +10,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdlib>
-#include <optional>
+#include <new>
 #include <span>
+#include <type_traits>
 
 #include "sixdof/math/table.h"
 
@@ -29,26 +30,38 @@ class TableArguments {
   T Evaluate(const Table& table) {
     const TableGrid* grid = table.grid();
     for (int s = 0; s < used_; ++s) {
-      if (slots_[static_cast<std::size_t>(s)]->grid == grid) {
-        return table.Interpolate(*slots_[static_cast<std::size_t>(s)]);
+      if (slots_[static_cast<std::size_t>(s)].point.grid == grid) {
+        return table.Interpolate(slots_[static_cast<std::size_t>(s)].point);
       }
     }
     const int n = table.dimension();
     if (n > static_cast<int>(K)) std::abort();
     const int s = used_ < kSlots ? used_++ : (next_++ % kSlots);
-    std::optional<GridPoint<T>>& slot = slots_[static_cast<std::size_t>(s)];
-    if (!slot) slot.emplace();  // constructed on first use (a Jet point is 0.6 kB of zeros)
-    const GridPoint<T>* reuse = s > 0 ? &*slots_[0] : (used_ > 1 ? &*slots_[1] : nullptr);
-    table.Locate(std::span<const T>(x_.data(), static_cast<std::size_t>(n)), &*slot, reuse);
-    return table.Interpolate(*slot);
+    // Constructed on first use, default-initialized (Locate sets every field it reads): a
+    // value-initialized Jet point is 0.6 kB of zeros.
+    if (s == constructed_) {
+      new (&slots_[static_cast<std::size_t>(s)].point) GridPoint<T>;
+      ++constructed_;
+    }
+    GridPoint<T>& slot = slots_[static_cast<std::size_t>(s)].point;
+    const GridPoint<T>* reuse =
+        s > 0 ? &slots_[0].point : (used_ > 1 ? &slots_[1].point : nullptr);
+    table.Locate(std::span<const T>(x_.data(), static_cast<std::size_t>(n)), &slot, reuse);
+    return table.Interpolate(slot);
   }
 
  private:
+  static_assert(std::is_trivially_destructible_v<GridPoint<T>>);
   static constexpr int kSlots = 3;
+  union Slot {
+    Slot() {}
+    GridPoint<T> point;
+  };
   const std::array<T, K>& x_;
-  std::array<std::optional<GridPoint<T>>, kSlots> slots_;
+  std::array<Slot, kSlots> slots_;
   int used_ = 0;
   int next_ = 0;
+  int constructed_ = 0;
 };
 
 }  // namespace sixdof

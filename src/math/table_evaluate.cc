@@ -37,13 +37,13 @@ void LocateOnAxis(const TableAxis& a, Interpolation mode, const T& x, AxisPoint<
     point->cell = j;
     const double h = b[j + 1] - b[j];
     const T t = (x - b[j]) * a.inverse_width[static_cast<std::size_t>(j)];
-    const T u = 1.0 - t;
-    const T tt = t * t;
-    const T uu = u * u;
-    w[0] = (1.0 + 2.0 * t) * uu;
-    w[1] = (h * t) * uu;
-    w[2] = tt * (3.0 - 2.0 * t);
-    w[3] = -(h * tt) * u;
+    // The cubic Hermite basis at t in double, and through t (a Jet) by its derivative with
+    // respect to t (ChainRule): the same values as Jet arithmetic, a quarter of its work.
+    const double tv = Value(t), u = 1.0 - tv, tt = tv * tv, uu = u * u;
+    w[0] = ChainRule((1.0 + 2.0 * tv) * uu, -6.0 * tv * u, t);
+    w[1] = ChainRule((h * tv) * uu, h * u * (1.0 - 3.0 * tv), t);
+    w[2] = ChainRule(tt * (3.0 - 2.0 * tv), 6.0 * tv * u, t);
+    w[3] = ChainRule(-(h * tt) * u, -h * tv * (2.0 - 3.0 * tv), t);
   }
 }
 
@@ -61,7 +61,13 @@ void Table::Locate(std::span<const T> x, GridPoint<T>* point, const GridPoint<T>
     AxisPoint<T>& p = point->axis[k];
     if (other != nullptr && i < other->dimension && other->mode == g.mode &&
         other->axes[k] == g.axes[k]) {
-      p = reuse->axis[k];
+      const AxisPoint<T>& r = reuse->axis[k];
+      p.cell = r.cell;
+      if (g.mode == Interpolation::kLinear) {
+        p.w[0] = r.w[0];  // the only weight set (a point may be default-initialized)
+      } else {
+        p.w = r.w;
+      }
     } else {
       LocateOnAxis(*g.axes[k], g.mode, x[k], &p);
     }

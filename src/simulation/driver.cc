@@ -111,7 +111,7 @@ bool Driver<T, StepperT, Termination>::Start() {
   if (events_.Start(t0, y0, &rhs_.phase)) f0 = rhs_(t0, y0);  // in the initial phase
   observer_.set_stage(rhs_.phase.stage);
   stepper_.Start(t0, y0, f0, s_.termination.time_s);
-  observer_.Start(t0, y0, stepper_.h());
+  observer_.Start(t0, y0, stepper_.h(), s_.termination.time_s);
   return true;
 }
 

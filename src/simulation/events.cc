@@ -37,7 +37,8 @@ T EvaluateEvent(const EventFunction& event, const Model<T>& model, double t,
   switch (event.quantity) {
     case EventQuantity::kAltitude: {
       const Vec3<T> p_E = model.earth.CalcR_IE(T(t)).transpose() * PositionI(y);
-      quantity = model.earth.CalcLocalVertical(p_E, /*angles=*/false).position.altitude_m;
+      quantity = model.earth.CalcLocalVertical(p_E, EarthModel::VerticalDetail::kHeight)
+                     .position.altitude_m;
       break;
     }
     case EventQuantity::kTotalAoa:

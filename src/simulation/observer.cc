@@ -13,10 +13,16 @@ Observer<T>::Observer(const OutputOptions& options, double t0,
     : options_(options), t0_(t0), samples_(samples) {}
 
 template <typename T>
-void Observer<T>::Start(double t, const StateVector<T>& y, double h) {
+void Observer<T>::Start(double t, const StateVector<T>& y, double h, double t_end) {
+  const std::vector<double>& times = options_.times_s;
+  double expected = 2.0 + static_cast<double>(times.size());  // initial, final, requested
+  if (options_.every_steps <= 0 && options_.every_s > 0.0 && t_end > t) {
+    expected += (t_end - t) / options_.every_s;
+  }
+  samples_->reserve(samples_->size() +
+                    static_cast<std::size_t>(std::min(expected, double{kReservedSamples})));
   Add(t, y, h);
-  const std::vector<double>& extra = options_.times_s;
-  while (next_time_ < extra.size() && extra[next_time_] <= t) ++next_time_;
+  while (next_time_ < times.size() && times[next_time_] <= t) ++next_time_;
 }
 
 template <typename T>

@@ -5,6 +5,7 @@
 // step (output.every_steps, the deck listing's KY(9)); the final state. Samples keep exactly
 // the requested times; a sample time at a step's end takes that end state.
 
+#include <cstddef>
 #include <vector>
 
 #include "sixdof/simulation/scenario.h"
@@ -19,8 +20,12 @@ class Observer {
   /// Appends to *samples; t0 is the initial time of the regular sample grid.
   Observer(const OutputOptions& options, double t0, std::vector<TrajectorySample<T>>* samples);
 
-  /// The initial sample; requested times at or before t are covered by it.
-  void Start(double t, const StateVector<T>& y, double h);
+  /// The initial sample; requested times at or before t are covered by it. Reserves room for
+  /// the samples asked for up to t_end (at most kReservedSamples): a growing vector of Jet
+  /// samples (0.8 kB each) was reallocated, copied and page-faulted again and again.
+  void Start(double t, const StateVector<T>& y, double h, double t_end);
+
+  static constexpr std::size_t kReservedSamples = std::size_t{1} << 15;
 
   /// A sample at exactly (t, y); h is the step in use.
   void Add(double t, const StateVector<T>& y, double h) {

@@ -23,6 +23,7 @@
 #include "sixdof/problem/validate_problem.h"
 #include "sixdof/simulation/simulate.h"
 #include "support/reference.h"
+#include "support/state_error.h"
 #ifdef SIXDOF_WITH_CVODE
 #include "bench/cvode_runner.h"
 #endif
@@ -55,16 +56,7 @@ Outcome Fly(const Scenario<double>& s) {
           r.stats.rhs_evaluations, r.stats.steps};
 }
 
-double Error(const StateVector<double>& y, const StateVector<double>& ref,
-             const StateVector<double>& y0) {
-  const double dp = (y.segment<3>(0) - ref.segment<3>(0)).norm() /
-                    (ref.segment<3>(0) - y0.segment<3>(0)).norm();
-  const double dv = (y.segment<3>(3) - ref.segment<3>(3)).norm() / ref.segment<3>(3).norm();
-  const double dl = (y.segment<9>(6) - ref.segment<9>(6)).cwiseAbs().maxCoeff();
-  const double dw = (y.segment<3>(15) - ref.segment<3>(15)).norm() /
-                    std::max(ref.segment<3>(15).norm(), 1.0);
-  return std::max({dp, dv, dl, dw});
-}
+using testing::FinalStateError;
 
 /// Runs `fly` three times; prints one CSV row.
 void Measure(const std::string& problem, const std::string& method, double parameter,
@@ -77,7 +69,7 @@ void Measure(const std::string& problem, const std::string& method, double param
     o = fly();
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  const double e = o.ok ? Error(o.y, ref, y0) : NAN;
+  const double e = o.ok ? FinalStateError(o.y, ref, y0) : NAN;
   std::printf("%s,%s,%.3g,%ld,%ld,%.6g,%.4g\n", problem.c_str(), method.c_str(), parameter, o.rhs,
               o.steps, best, e);
   std::fflush(stdout);
@@ -93,7 +85,7 @@ void Study(const std::string& name, const std::string& file) {
   s.integrator.relative_tolerance = s.integrator.absolute_tolerance = 1e-13;
   const Outcome check = Fly(s);
   std::fprintf(stderr, "%s: reference DOP853 1e-14 (%ld steps); 1e-13 differs by %.2e\n",
-               name.c_str(), ref.steps, Error(check.y, ref.y, y0));
+               name.c_str(), ref.steps, FinalStateError(check.y, ref.y, y0));
   const std::vector<double> tolerances = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12};
   const std::pair<const char*, IntegratorMethod> adaptive[] = {
       {"dopri5", IntegratorMethod::kDopri5}, {"dop853", IntegratorMethod::kDop853}};

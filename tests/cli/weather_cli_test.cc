@@ -56,8 +56,12 @@ TEST(WeatherCliTest, ShippedSoundingProblemRunsAndRepeatsFromItsResolvedCopy) {
   const SoundingAtmosphere atmosphere({levels.geopotential_height_m, levels.pressure_pa,
                                        levels.temperature_k, levels.vapour_pressure_pa},
                                       5000.0);
-  EXPECT_DOUBLE_EQ(t.Column("density_kgpm3").front(), atmosphere.Calc(11.0).density_kgpm3);
-  EXPECT_DOUBLE_EQ(t.Column("speed_of_sound_mps").front(), atmosphere.Calc(11.0).speed_of_sound_mps);
+  // The launch height comes back from Earth-fixed coordinates to ~1e-9 m (the round-off of a
+  // position 6.4e6 m from the centre), which moves the density by ~1e-13 relative.
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::abs(b); };
+  EXPECT_PRED2(near, t.Column("density_kgpm3").front(), atmosphere.Calc(11.0).density_kgpm3);
+  EXPECT_PRED2(near, t.Column("speed_of_sound_mps").front(),
+               atmosphere.Calc(11.0).speed_of_sound_mps);
   EXPECT_NEAR(t.Column("altitude_m").back(), 11.0, 1e-6);  // back at the launch height
   const CommandResult again = RunSixdof("run " + dir.Path("run/problem.resolved.toml").string() +
                                         " --quiet --out " + dir.Path("again").string());

@@ -87,9 +87,9 @@ TEST(Interrupt, AFitKeepsItsLastIterate) {
 TEST(Interrupt, ARunWritesNothing) {
   const fs::path out = FreshTempDir("interrupt_run") / "result";
   const CommandResult r = RunAndSignal(
-      "run problems/spin_stabilized/sierra_308.toml --set dynamics.body_axes=rolling --quiet --out " +
-          out.string(),
-      "TERM", 1.0);  // the handler is installed within ms; the run takes ~2 s (longer under load)
+      "run problems/spin_stabilized/sierra_308.toml --set dynamics.body_axes=rolling "
+      "--set termination.time_s=8 --quiet --out " + out.string(),
+      "TERM", 1.0);  // the handler is installed within ms; the run takes ~2.4 s (longer under load)
   EXPECT_EQ(r.exit_code, 143) << r.output;
   EXPECT_NE(r.output.find("nothing written"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "trajectory.csv"));

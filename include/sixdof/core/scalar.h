@@ -23,6 +23,15 @@ inline double Value(double x) { return x; }
 template <int N>
 inline double Value(const ceres::Jet<double, N>& x) { return x.a; }
 
+/// The chain rule applied once: f(x) as a scalar of x's type, given f's value and slope
+/// computed in double (cheaper than carrying every intermediate of f as a Jet). For double,
+/// f itself; for a Jet, value f and derivatives slope * x.v.
+inline double ChainRule(double f, double /*slope*/, double /*x*/) { return f; }
+template <int N>
+inline ceres::Jet<double, N> ChainRule(double f, double slope, const ceres::Jet<double, N>& x) {
+  return ceres::Jet<double, N>(f, slope * x.v);
+}
+
 /// Smooth-where-possible Euclidean norm: at exactly zero the derivative is taken as zero
 /// instead of the NaN that sqrt'(0) would give (the point is not differentiable).
 template <typename T>

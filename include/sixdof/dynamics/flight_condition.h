@@ -22,8 +22,10 @@ struct FlightCondition {
 
 /// How much of the flight condition to compute.
 enum class ConditionDetail {
-  kDynamics,  ///< what the equations of motion need: latitude/longitude left at zero, and the
-              ///< aerodynamic angles only if the aerodynamic model uses them
+  kDynamics,  ///< what the equations of motion need: latitude/longitude left at zero, R_EN and
+              ///< v_earth_N too unless there is wind, the height from one Bowring pass
+              ///< (EarthModel::VerticalDetail), and the aerodynamic angles only if the
+              ///< aerodynamic model uses them
   kFull,      ///< everything (outputs, events)
 };
 

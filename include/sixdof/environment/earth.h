@@ -47,7 +47,7 @@ struct EarthModel {
   Vec3<T> CalcGravity(const Vec3<T>& p) const;
 
   /// Geodetic position from Earth-fixed coordinates (Bowring's iteration, 2 passes, which is
-  /// at round-off for heights below 1000 km; geocentric on the sphere).
+  /// at round-off for heights below 10 000 km; geocentric on the sphere).
   template <typename T>
   GeodeticPosition<T> CalcGeodetic(const Vec3<T>& p_E) const {
     return CalcLocalVertical(p_E).position;
@@ -60,10 +60,22 @@ struct EarthModel {
     GeodeticPosition<T> position;
     Mat3<T> R_EN;
   };
-  /// With `angles` false, latitude and longitude are left at zero (two atan2 calls saved in
-  /// the right-hand side, which needs only the height and R_EN).
+  /// How much of the local vertical to compute: each consumer gets the accuracy it needs.
+  enum class VerticalDetail {
+    /// The height only (latitude and longitude left at 0, R_EN at zero): one Bowring pass.
+    /// Its latitude is off by up to 1e-11 rad at 100 km (4e-9 at 3000 km), but the height
+    /// depends on the latitude error only to second order, so the height is at round-off
+    /// (within 4e-9 m of two passes' below 1000 km; earth_test.cc). The equations of motion
+    /// without wind need nothing else.
+    kHeight,
+    /// The height and R_EN (two passes: the latitude at round-off); no trigonometric calls.
+    kAxes,
+    /// Everything: also latitude and longitude (two atan2 calls).
+    kAll,
+  };
   template <typename T>
-  LocalVertical<T> CalcLocalVertical(const Vec3<T>& p_E, bool angles = true) const;
+  LocalVertical<T> CalcLocalVertical(const Vec3<T>& p_E,
+                                     VerticalDetail detail = VerticalDetail::kAll) const;
 
   /// Earth-fixed coordinates from a geodetic position.
   template <typename T>

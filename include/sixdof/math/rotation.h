@@ -19,6 +19,11 @@ Mat3<T> RotZ(const T& angle_rad);
 template <typename T>
 Mat3<T> Skew(const Vec3<T>& w);
 
+/// r [w x], the rate of a direction cosine matrix r turning at w in its own axes (eq 3): the
+/// 18 products of the nonzero entries, the same values as r * Skew(w).
+template <typename T>
+Mat3<T> TimesSkew(const Mat3<T>& r, const Vec3<T>& w);
+
 /// R_NB from 3-2-1 Euler angles (yaw psi about z, pitch theta about y, roll phi about x) of B
 /// relative to N: R_BN = RotX(phi) RotY(theta) RotZ(psi), R_NB = R_BN^T.
 template <typename T>

@@ -54,8 +54,8 @@ inline constexpr int kMaxTableDimension = 4;
 struct TableGrid;  // private (src/math/table_grid.h)
 
 /// An argument located on one axis of a grid: its cell and the weights along that axis
-/// (kLinear: w[0], the fraction of the cell; kMonotoneCubic: the Hermite weights of the lower
-/// value, lower slope, upper value and upper slope).
+/// (kLinear: w[0], the fraction of the cell, the others unset; kMonotoneCubic: the Hermite
+/// weights of the lower value, lower slope, upper value and upper slope).
 template <typename T>
 struct AxisPoint {
   int cell = 0;

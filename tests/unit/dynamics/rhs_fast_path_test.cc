@@ -1,17 +1,19 @@
 // The right-hand side's shortcuts (issue #16, item 2) leave a trajectory unchanged to 1e-12:
 // the driver's evaluation (ConditionDetail::kDynamics: only the angles the model reads,
-// latitude and longitude left out, shared table searches, no wind term without wind) against
-// the full flight condition of the outputs (every angle), integrated with the same fixed RK4
-// steps over 2 s of a table-model flight with wind and 30 s of a constant-coefficient flight
-// without.
+// latitude and longitude left out, shared table searches, no wind term, local axes and
+// v_earth_N without wind, the geodetic height from one Bowring pass instead of two) against
+// the full flight condition of the outputs (every angle, two passes), integrated with the same
+// fixed RK4 steps over 2 s of a table-model flight with wind and without, and 30 s of a
+// constant-coefficient flight without; the difference measured as the work-precision study
+// measures error (support/state_error.h).
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include "rhs_test_models.h"
 #include "sixdof/dynamics/dynamics.h"
+#include "support/state_error.h"
 
 namespace sixdof {
 namespace {
@@ -33,20 +35,24 @@ StateVector<double> Fly(const Scenario<double>& s, double t_end, double h, bool 
   return y;
 }
 
-double WorstRelativeDifference(const StateVector<double>& a, const StateVector<double>& b) {
-  double worst = 0.0;
-  for (int i = 0; i < kStateSize; ++i) {
-    const double scale = std::max({std::fabs(a(i)), std::fabs(b(i)), 1e-3});
-    worst = std::max(worst, std::fabs(a(i) - b(i)) / scale);
-  }
-  return worst;
+/// The fast and the full evaluation fly the same trajectory to 1e-12 (the difference of their
+/// final states as support/state_error.h measures it).
+void ExpectSameTrajectory(const Scenario<double>& s, double t_end, double h, const char* what) {
+  const double d = testing::FinalStateError(Fly(s, t_end, h, false), Fly(s, t_end, h, true),
+                                            s.initial_state);
+  std::printf("[ rhs ] %s: final-state difference %.2e\n", what, d);
+  EXPECT_LT(d, 1e-12) << what;
 }
 
 TEST(RhsFastPathTest, TableModelWithWindTrajectoryUnchanged) {
-  const Scenario<double> s = testing::TableModelWithWind<double>();
-  const double d = WorstRelativeDifference(Fly(s, 2.0, 1e-3, false), Fly(s, 2.0, 1e-3, true));
-  std::printf("[ rhs ] table model with wind, 2 s: worst relative state difference %.2e\n", d);
-  EXPECT_LT(d, 1e-12);
+  ExpectSameTrajectory(testing::TableModelWithWind<double>(), 2.0, 1e-3,
+                       "table model with wind, 2 s");
+}
+
+TEST(RhsFastPathTest, TableModelWithoutWindTrajectoryUnchanged) {
+  Scenario<double> s = testing::TableModelWithWind<double>();
+  s.model.wind = WindModel();
+  ExpectSameTrajectory(s, 2.0, 1e-3, "table model without wind, 2 s");
 }
 
 TEST(RhsFastPathTest, ConstantModelTrajectoryUnchanged) {
@@ -55,9 +61,7 @@ TEST(RhsFastPathTest, ConstantModelTrajectoryUnchanged) {
   s.model.aero.kind = AeroKind::kConstant;
   s.model.aero.constant.reference_area_m2 = 0.01;
   s.model.aero.constant.drag_coefficient = 0.3;
-  const double d = WorstRelativeDifference(Fly(s, 30.0, 0.01, false), Fly(s, 30.0, 0.01, true));
-  std::printf("[ rhs ] constant model, 30 s: worst relative state difference %.2e\n", d);
-  EXPECT_LT(d, 1e-12);
+  ExpectSameTrajectory(s, 30.0, 0.01, "constant model, 30 s");
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include "sixdof/core/scalar.h"
 #include "sixdof/core/units.h"
 
@@ -46,10 +48,62 @@ TEST(EarthTest, GeodeticRoundTrip) {
         GeodeticPosition<double> g{lat * units::kDegToRad, lon * units::kDegToRad, alt};
         const Vec3<double> p = earth.CalcEarthFixed(g);
         const GeodeticPosition<double> back = earth.CalcGeodetic(p);
-        // Bowring's iteration (3 passes) is at round-off: 1e-12 rad is 6 micrometres.
-        EXPECT_NEAR(back.latitude_rad, g.latitude_rad, 1e-12) << lat << " " << alt;
-        EXPECT_NEAR(back.longitude_rad, g.longitude_rad, 1e-12);
-        EXPECT_NEAR(back.altitude_m, alt, 1e-6);
+        // Bowring's iteration (2 passes) is at round-off: the position's own round-off
+        // (1e-9 m in 6.4e6 m) is 2e-16 rad, the height's a few ulp of a (~1e-9 m).
+        EXPECT_NEAR(back.latitude_rad, g.latitude_rad, 1e-14) << lat << " " << alt;
+        EXPECT_NEAR(back.longitude_rad, g.longitude_rad, 1e-14);
+        EXPECT_NEAR(back.altitude_m, alt, 1e-8);
+      }
+    }
+  }
+}
+
+TEST(EarthTest, OnePassHeightIsAtRoundOff) {
+  // VerticalDetail::kHeight (one Bowring pass, the right-hand side's) against the exact height
+  // and the full conversion: a pass's latitude error (up to 4e-9 rad at 3000 km) enters the
+  // height only squared, so one pass is already at the height's round-off (~1e-9 m); and the
+  // axes of kAxes are those of the latitude and longitude of kAll.
+  using Detail = EarthModel::VerticalDetail;
+  const EarthModel earth = EarthModel::Wgs84(0.0);
+  for (double lat = -90.0; lat <= 90.0; lat += 0.5) {
+    for (double alt : {-4000.0, 0.0, 1.0e4, 1.0e5, 1.0e6, 3.0e6}) {
+      const GeodeticPosition<double> g{lat * units::kDegToRad, 2.0, alt};
+      const Vec3<double> p = earth.CalcEarthFixed(g);
+      const auto height = earth.CalcLocalVertical(p, Detail::kHeight);
+      const auto axes = earth.CalcLocalVertical(p, Detail::kAxes);
+      const auto all = earth.CalcLocalVertical(p, Detail::kAll);
+      EXPECT_NEAR(height.position.altitude_m, alt, 1e-8) << lat << " " << alt;
+      EXPECT_NEAR(height.position.altitude_m, all.position.altitude_m, 1e-8) << lat << " " << alt;
+      EXPECT_EQ(height.position.latitude_rad, 0.0);
+      EXPECT_EQ(axes.position.altitude_m, all.position.altitude_m);
+      const Mat3<double> r = EarthModel::CalcR_EN(all.position.latitude_rad, all.position.longitude_rad);
+      EXPECT_LT((axes.R_EN - r).cwiseAbs().maxCoeff(), 1e-15) << lat << " " << alt;
+      EXPECT_EQ((axes.R_EN - all.R_EN).cwiseAbs().maxCoeff(), 0.0);
+    }
+  }
+}
+
+TEST(EarthTest, HeightJetIsTheUnitNormal) {
+  // d h / d p_E is the outward unit normal, minus R_EN's down column, for the one-pass and the
+  // full conversion (AD against the closed form, 1e-12: a few ulp of the cosines); the value
+  // part is the double result bit for bit, and central differences (1 m steps: truncation
+  // ~ h^2 / R^2 ~ 1e-14, round-off ~ 1e-9 m / 1 m) agree to 1e-8.
+  using Detail = EarthModel::VerticalDetail;
+  const EarthModel earth = EarthModel::Wgs84(7.292115e-5);
+  for (const Vec3<double>& pd : {Vec3<double>(4.0e6, 3.0e6, 3.5e6), Vec3<double>(0.0, 0.0, 6.4e6),
+                                 Vec3<double>(-6.4e6, 1.0e3, -2.0e2)}) {
+    const Vec3<Jet> p(Jet(pd.x(), 0), Jet(pd.y(), 1), Jet(pd.z(), 2));
+    for (const Detail detail : {Detail::kHeight, Detail::kAll}) {
+      const Jet h = earth.CalcLocalVertical(p, detail).position.altitude_m;
+      EXPECT_EQ(h.a, earth.CalcLocalVertical(pd, detail).position.altitude_m);
+      const Vec3<double> up = -earth.CalcLocalVertical(pd).R_EN.col(2);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(h.v[k], up(k), 1e-12) << pd.transpose() << " " << k;
+        Vec3<double> dp = Vec3<double>::Zero();
+        dp(k) = 1.0;
+        const double fd = (earth.CalcLocalVertical<double>(pd + dp, detail).position.altitude_m -
+                           earth.CalcLocalVertical<double>(pd - dp, detail).position.altitude_m) / 2.0;
+        EXPECT_NEAR(h.v[k], fd, 1e-8);
       }
     }
   }

@@ -111,7 +111,9 @@ TEST(Measurements, SyntheticColumnsWithDifferentSpacingShareRows) {
   o.end_s = 0.02;
   const MeasurementSet m = SampleMeasurements(CheapShot(), o);
   EXPECT_EQ(m.time_s, (std::vector<double>{0.0, 0.004, 0.008, 0.01, 0.012, 0.016, 0.02}));
-  EXPECT_EQ(m.columns[0].values[0], 1.5);  // sigma 0: the simulated values
+  // sigma 0: the simulated values (the launch height back from Earth-fixed coordinates, to the
+  // ~1e-9 m round-off of a position 6.4e6 m from the centre)
+  EXPECT_NEAR(m.columns[0].values[0], 1.5, 1e-8);
   EXPECT_TRUE(std::isnan(m.columns[0].values[1]));
   EXPECT_FALSE(std::isnan(m.columns[0].values[3]));
   EXPECT_TRUE(std::isnan(m.columns[1].values[3]));

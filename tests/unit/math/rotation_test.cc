@@ -77,5 +77,22 @@ TEST(RotationTest, JetAgreesWithDouble) {
   EXPECT_NEAR(e(2).v[2], 1.0, 1e-12);
 }
 
+TEST(RotationTest, TimesSkewIsTheProductWithTheSkewMatrix) {
+  // r [w x] from its 18 nonzero products: the values of r * Skew(w) (the same sums; the zero
+  // terms only add +-0), for double and for the value and derivative parts of a Jet.
+  const Mat3<double> r = DcmFromEuler321(0.3, -0.7, 1.9);
+  const Vec3<double> w(3.0, -0.25, 0.125e-3);
+  EXPECT_EQ((TimesSkew(r, w) - r * Skew(w)).cwiseAbs().maxCoeff(), 0.0);
+  const Mat3<Jet> rj = DcmFromEuler321(Jet(0.3, 0), Jet(-0.7, 1), Jet(1.9, 2));
+  const Vec3<Jet> wj(Jet(3.0, 3), Jet(-0.25), Jet(0.125e-3));
+  const Mat3<Jet> a = TimesSkew(rj, wj), b = rj * Skew(wj);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(a(i, j).a, b(i, j).a);
+      EXPECT_LT((a(i, j).v - b(i, j).v).cwiseAbs().maxCoeff(), 1e-15);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sixdof

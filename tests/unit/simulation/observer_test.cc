@@ -33,7 +33,7 @@ DenseSegment<double, kStateSize> Segment(double t0, double t1) {
 Samples Observe(const OutputOptions& output, const std::vector<double>& ends) {
   Samples samples;
   Observer<double> observer(output, 0.0, &samples);
-  observer.Start(0.0, Linear(0.0), 0.1);
+  observer.Start(0.0, Linear(0.0), 0.1, ends.empty() ? 0.0 : ends.back());
   double t0 = 0.0;
   for (std::size_t k = 0; k < ends.size(); ++k) {
     const double t1 = ends[k];
@@ -94,12 +94,26 @@ TEST(ObserverTest, RequestedTimesAreMergedInTimeOrderWithTheRegularOnes) {
   for (const auto& sample : s) EXPECT_DOUBLE_EQ(sample.state(0), sample.time_s);
 }
 
+TEST(ObserverTest, StartReservesRoomForTheSamplesAskedFor) {
+  OutputOptions output;
+  output.every_s = 0.1;
+  output.times_s = {0.05, 0.15};
+  Samples samples;
+  Observer<double> observer(output, 0.0, &samples);
+  observer.Start(0.0, Linear(0.0), 0.1, 1.0);
+  EXPECT_GE(samples.capacity(), 14u);  // 10 regular, 2 requested, the initial and the final
+  Samples long_run;
+  Observer<double> capped(output, 0.0, &long_run);
+  capped.Start(0.0, Linear(0.0), 0.1, 1e12);  // ended by an event long before, perhaps
+  EXPECT_EQ(long_run.capacity(), Observer<double>::kReservedSamples);
+}
+
 TEST(ObserverTest, AnEventEndExcludesItsOwnTime) {
   OutputOptions output;
   output.every_s = 0.1;
   Samples samples;
   Observer<double> observer(output, 0.0, &samples);
-  observer.Start(0.0, Linear(0.0), 0.1);
+  observer.Start(0.0, Linear(0.0), 0.1, 0.35);
   observer.Emit(Segment(0.0, 0.35), 0.3, Linear(0.3), 0.35, /*include_stop=*/false);
   EXPECT_EQ(Times(samples), (std::vector<double>{0.0, 0.1, 0.2}));
 }

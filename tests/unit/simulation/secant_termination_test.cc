@@ -47,7 +47,7 @@ struct Fixture {
                                                 std::vector<SwitchingEvent>{});
     events->Start(0.0, y0, &rhs.phase);
     stepper.Start(0.0, y0, rhs(0.0, y0), 10.0);
-    observer.Start(0.0, y0, stepper.h());
+    observer.Start(0.0, y0, stepper.h(), 10.0);
     EXPECT_EQ(stepper.Advance(10.0), StepKind::kCommitted);
     step = stepper.piece(0);
     events->EndStep(step.t1, *step.y1);
