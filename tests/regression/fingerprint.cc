@@ -8,8 +8,11 @@
 // and for a large one lines 1-3, every 397th and the last (397 is prime, so the sample does not
 // alias with output periods). Lines holding "wall_time_s" are left out of hash and sample (the
 // one field that differs between identical runs), and so is the "provenance" object of a JSON
-// result (the command line names this run's folders; the git description, the build). Images and gnuplot scripts are recorded by
-// presence only: their bytes depend on the gnuplot build and on the plot scripts' wording.
+// result (the command line names this run's folders; the git description, the build). The
+// checkout's absolute path (the working directory: run from the repository root), which a
+// resolved file's absolute input paths hold, reads as "<checkout>". Images and gnuplot scripts
+// are recorded by presence only: their bytes depend on the gnuplot build and on the plot
+// scripts' wording.
 //
 // `compare` checks every recorded file: identical when the hashes agree; otherwise the line
 // count must agree and every recorded line must agree token by token, text exactly and numbers
@@ -50,6 +53,15 @@ bool PresenceOnly(const fs::path& file) {
   return ext == ".png" || ext == ".svg" || ext == ".gp";
 }
 
+/// `line` with the checkout's absolute path (plus '/') replaced by "<checkout>/".
+std::string WithoutCheckout(std::string line) {
+  static const std::string root = fs::current_path().generic_string() + "/";
+  for (std::size_t at = line.find(root); at != std::string::npos; at = line.find(root, at)) {
+    line.replace(at, root.size(), "<checkout>/");
+  }
+  return line;
+}
+
 Content Read(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -58,7 +70,8 @@ Content Read(const fs::path& file) {
   c.hash = 1469598103934665603ULL;
   std::istringstream lines(text);
   std::string provenance_end;  // while inside the "provenance" object: its closing line's start
-  for (std::string line; std::getline(lines, line);) {
+  for (std::string raw; std::getline(lines, raw);) {
+    const std::string line = WithoutCheckout(raw);
     if (!provenance_end.empty()) {  // the command line (paths of this run) and the build's git
       if (line.rfind(provenance_end, 0) == 0) provenance_end.clear();
       continue;
