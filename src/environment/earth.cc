@@ -84,11 +84,11 @@ struct EllipsoidPoint {
 };
 
 template <typename T>
-EllipsoidPoint<T> CalcEllipsoidPoint(const Vec3<T>& p_E, double a, double flattening,
-                                     int passes) {
+EllipsoidPoint<T> CalcEllipsoidPoint(const EarthModel& earth, const Vec3<T>& p_E, int passes) {
   using std::sqrt;
-  const double e2 = flattening * (2.0 - flattening);
-  const double one_f = 1.0 - flattening;
+  const double a = earth.semi_major_axis_m;
+  const double e2 = earth.EccentricitySquared();
+  const double one_f = 1.0 - earth.flattening;
   const T u2 = (p_E.x() * p_E.x() + p_E.y() * p_E.y()) * T(1.0 / (a * a));
   const T w = p_E.z() * T(1.0 / a);
   EllipsoidPoint<T> out;
@@ -135,7 +135,7 @@ typename EarthModel::template LocalVertical<T> EarthModel::CalcLocalVertical(
     return out;
   }
   // One pass for the height alone: at round-off (VerticalDetail::kHeight).
-  const EllipsoidPoint<T> e = CalcEllipsoidPoint(p_E, a, flattening, axes ? 2 : 1);
+  const EllipsoidPoint<T> e = CalcEllipsoidPoint(*this, p_E, axes ? 2 : 1);
   out.position.altitude_m = e.altitude_m;
   if (!axes) return out;
   const T rho = SafeHypot(p_E.x(), p_E.y());

@@ -36,13 +36,11 @@ class TableArguments {
     }
     const int n = table.dimension();
     if (n > static_cast<int>(K)) std::abort();
-    const int s = used_ < kSlots ? used_++ : (next_++ % kSlots);
+    const bool first_use = used_ < kSlots;  // slots are taken in order, then reused in turn
+    const int s = first_use ? used_++ : (next_++ % kSlots);
     // Constructed on first use, default-initialized (Locate sets every field it reads): a
     // value-initialized Jet point is 0.6 kB of zeros.
-    if (s == constructed_) {
-      new (&slots_[static_cast<std::size_t>(s)].point) GridPoint<T>;
-      ++constructed_;
-    }
+    if (first_use) new (&slots_[static_cast<std::size_t>(s)].point) GridPoint<T>;
     GridPoint<T>& slot = slots_[static_cast<std::size_t>(s)].point;
     const GridPoint<T>* reuse =
         s > 0 ? &slots_[0].point : (used_ > 1 ? &slots_[1].point : nullptr);
@@ -61,7 +59,6 @@ class TableArguments {
   std::array<Slot, kSlots> slots_;
   int used_ = 0;
   int next_ = 0;
-  int constructed_ = 0;
 };
 
 }  // namespace sixdof

@@ -36,7 +36,7 @@ T EvaluateEvent(const EventFunction& event, const Model<T>& model, double t,
   T quantity = T(0.0);  // (every quantity is a case below; GCC 12 cannot see it)
   switch (event.quantity) {
     case EventQuantity::kAltitude: {
-      const Vec3<T> p_E = model.earth.CalcR_IE(T(t)).transpose() * PositionI(y);
+      const Vec3<T> p_E = model.earth.CalcR_IE(t).transpose() * PositionI(y);  // t: double
       quantity = model.earth.CalcLocalVertical(p_E, EarthModel::VerticalDetail::kHeight)
                      .position.altitude_m;
       break;
